@@ -17,7 +17,8 @@ from .collapse import collapse
 from .io import FormatError, load_run
 from .phic import PhiCError, find_phic, phic_samples_needed, xi_table
 from .rheology import mu_of_I, plateau
-from .summary import summarize
+from .summary import phi_inner, summarize
+from .tables import read_table
 
 #: parameters that define one xi_Z(phi) curve (everything but phi, Z0, seed, rates)
 CURVE_KEYS = ("model", "mu0", "Vc", "Kn", "gamman", "U")
@@ -37,10 +38,16 @@ def _table(header, rows, out=sys.stdout):
         print("\t".join(_fmt(v) for v in r), file=out)
 
 
-def _load(paths, quiet=False):
+def _load(paths, quiet=False, tables=False):
     runs, n = [], len(paths)
     step = max(1, math.ceil(n / 10))
     for i, p in enumerate(paths, 1):
+        if str(p).endswith(".tsv"):
+            if not tables:
+                raise ValueError(f"{p}: only the phic command reads campaign tables; give "
+                                 "the runs' PREFIX.params for this one")
+            runs.extend(read_table(p))
+            continue
         runs.append(load_run(p))
         if n > 10 and not quiet and (i % step == 0 or i == n):
             print(f"read {i}/{n} runs", file=sys.stderr)
@@ -54,7 +61,7 @@ def _quake_kw(a):
 def cmd_summary(a, runs):
     hdr = ("run model phi U Vc mu0 seed n strain_window Z Z_se xi_Z szz szz_se sxz sxz_se "
            "szz_bot szz_top sxz_bot sxz_top mu_eff mu_eff_se I sigma_star gdot_star "
-           "slipperiness lambda_SH se_converged").split()
+           "slipperiness lambda_SH se_converged Kn gamman Z0 phi_inner").split()
     rows = []
     for s in map(summarize, runs):
         p = s.params
@@ -64,19 +71,24 @@ def cmd_summary(a, runs):
                      s.xi_Z, s.szz.value, s.szz.se, s.sxz.value, s.sxz.se, s.szz_bot.value,
                      s.szz_top.value, s.sxz_bot.value, s.sxz_top.value, s.mu_eff.value,
                      s.mu_eff.se, s.I.value, s.sigma_star.value, s.gdot_star, s.slip,
-                     s.lambda_sh, conv))
+                     s.lambda_sh, conv, p["Kn"], p["gamman"], p.get("Z0", math.nan),
+                     phi_inner(p)))
     _table(hdr, rows)
 
 
-def _curves(summaries):
+def _curves(summaries, convention="centre"):
+    """One xi_Z(phi) curve per material and speed: one sample per run (its own packing:
+    the pieces of a run are averaged, not counted as independent), seeds recorded so that
+    :func:`xi_table` can remove seed effects; phi of the chosen convention."""
     groups = defaultdict(list)
     for s in summaries:
-        groups[tuple(s.params[k] for k in CURVE_KEYS)].append(s)
+        groups[tuple(s.params.get(k, "-") for k in CURVE_KEYS)].append(s)
     out = []
     for key, ss in sorted(groups.items(), key=lambda kv: tuple(map(str, kv[0]))):
-        phi = [s["phi"] for s in ss for _ in s.xi_Z_pieces]
-        xi = [x for s in ss for x in s.xi_Z_pieces]
-        tab = xi_table(phi, xi)
+        phi = [s["phi"] if convention == "centre" else phi_inner(s.params) for s in ss]
+        xi = [float(np.mean(s.xi_Z_pieces)) for s in ss]
+        seeds = [s.params.get("seed", i) for i, s in enumerate(ss)]
+        tab = xi_table(phi, xi, seeds=seeds)
         try:
             res, why = find_phic(tab), "ok"
         except PhiCError as e:
@@ -92,9 +104,10 @@ def _curve_title(k):
 
 def cmd_phic(a, runs):
     from . import plots
-    curves = _curves([summarize(r, a.pieces) for r in runs])
+    curves = _curves([r if hasattr(r, "xi_Z_pieces") else summarize(r, a.pieces)
+                      for r in runs], a.convention)
     hdr = list(CURVE_KEYS) + "lambda_SH n_phi phi_c err err_stat err_spacing significance " \
-                             "samples_needed status".split()
+                             "threshold samples_needed status".split()
     rows = []
     for key, lam, tab, res, why in curves:
         need = "-"
@@ -103,8 +116,8 @@ def cmd_phic(a, runs):
                 need = phic_samples_needed(res, a.target)
             except ValueError as e:
                 print(f"warning: {e}", file=sys.stderr)
-        vals = ((res.value, res.err, res.err_stat, res.err_spacing, res.significance)
-                if res else ("-",) * 5)
+        vals = ((res.value, res.err, res.err_stat, res.err_spacing, res.significance,
+                 res.threshold) if res else ("-",) * 6)
         rows.append(tuple(key.values()) + (lam, len(tab.phi)) + vals + (need, why))
     _table(hdr, rows)
     if a.verbose:
@@ -236,7 +249,8 @@ def build_parser():
     for name, (_, help_) in COMMANDS.items():
         p = sub.add_parser(name, help=help_, description=help_)
         p.add_argument("runs", nargs="+", metavar="RUN",
-                       help="run PREFIX (of PREFIX.params/PREFIX.series) or PREFIX.params")
+                       help="run PREFIX (of PREFIX.params/PREFIX.series) or PREFIX.params"
+                            + ("; or a campaign table TABLE.tsv" if name == "phic" else ""))
         p.add_argument("-o", "--output", metavar="PNG", help="write the figure here")
         p.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
         if name in ("quake", "statediagram", "timeseries"):
@@ -250,8 +264,13 @@ def build_parser():
             p.add_argument("--min-events", type=int, default=qk.MIN_EVENTS,
                            help=f"events for a 'quaking' verdict (default {qk.MIN_EVENTS})")
     sp = sub.choices
-    sp["phic"].add_argument("--pieces", type=int, default=2,
-                            help="xi_Z samples per run: window cut in N pieces (default 2)")
+    sp["phic"].add_argument("--pieces", type=int, default=1,
+                            help="xi_Z of a run: mean over its window cut in N pieces "
+                                 "(default 1: the whole window); a run is one sample")
+    sp["phic"].add_argument("--convention", choices=("centre", "inner"), default="centre",
+                            help="phi of Z0 between the wall centre planes less the wall "
+                                 "grains (centre, default) or between the walls' inner "
+                                 "surfaces (inner); doc/scenes.md")
     sp["phic"].add_argument("--target", type=float,
                             help="wanted error of phi_c: print samples per phi needed")
     sp["phic"].add_argument("--trend", metavar="PNG",
@@ -272,7 +291,7 @@ def main(argv=None):
     """Entry point; returns the exit status."""
     a = build_parser().parse_args(argv)
     try:
-        runs = _load(a.runs, a.quiet)
+        runs = _load(a.runs, a.quiet, tables=a.command == "phic")
         COMMANDS[a.command][0](a, runs)
     except (FormatError, FileNotFoundError, PhiCError, ValueError) as e:
         print(f"error: {e}", file=sys.stderr)

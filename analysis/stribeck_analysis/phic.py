@@ -8,17 +8,26 @@ parabolic peak).
 
 xi_Z is noisy, so
 
-1. every phi needs at least two independent samples of xi_Z (seeds and/or pieces of the
-   sampling window); their mean and standard error ``std(ddof=1)/sqrt(n)`` are used, the
+1. every phi needs at least two independent samples of xi_Z. The independent unit is the
+   *run* (its own packing): the pieces of one run's window share that packing and are
+   not independent samples, so a caller gives one xi_Z per run (see
+   ``cli._curves``). Their mean and standard error ``std(ddof=1)/sqrt(n)`` are used, the
    std floored by the scatter pooled over all phi (see :func:`xi_table`);
-2. each sign change (candidate peak) gets a *significance*: its prominence in units of the
+2. where the same packing seeds recur over the phi grid (a campaign's seeds 1, 2, 3 at
+   every phi), a seed may sit systematically above or below the others at every phi.
+   :func:`xi_table` given the seeds removes such multiplicative seed effects (a two-way
+   fit of ``log xi_Z = a(phi) + b(seed)``) and counts the degrees of freedom they take;
+3. each sign change (candidate peak) gets a *significance*: its prominence in units of the
    combined standard error, the smaller of the rise from the lowest point on its left and
    on its right, each side searched up to the nearest higher point (topographic
    prominence), ``(x_peak - x_base)/sqrt(se_peak^2 + se_base^2)``;
-3. phi_c is reported only when the best candidate has significance >= ``min_significance``
-   (2, i.e. the peak is at least two standard errors above its surroundings on both
-   sides) and at least ``dominance`` (2) times the runner-up's; otherwise
-   :class:`NoPeakError` or :class:`AmbiguousPeakError` says why.
+4. the best candidate is accepted only if its significance exceeds the value that the
+   best candidate of *pure noise* of the same shape (the same phi count, samples per phi
+   and seed layout, flat xi_Z) exceeds with probability ``false_alarm`` (1 %): the
+   threshold is simulated (:func:`null_threshold`, ``N_NULL`` noise curves), so it
+   accounts for picking the best of several bumps; and it must be at least ``dominance``
+   (2) times the runner-up's. Otherwise :class:`NoPeakError` or
+   :class:`AmbiguousPeakError` says why.
 
 The uncertainty of phi_c combines in quadrature a statistical and a spacing term. The
 statistical term is a parametric bootstrap: ``N_BOOT`` curves are drawn from
@@ -33,14 +42,16 @@ in the tests), three times as wide up to 0.53 ``dm``. So ``dm/2`` bounds the
 interpolation error unless the peak is strongly skewed at the scale of the grid.
 """
 
+import functools
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
-MIN_SIGNIFICANCE = 2.0
+FALSE_ALARM = 0.01
 DOMINANCE = 2.0
 N_BOOT = 2000
+N_NULL = 4000
 
 
 class PhiCError(ValueError):
@@ -68,10 +79,28 @@ class XiTable:
     se: np.ndarray
     n: np.ndarray
     std: np.ndarray
+    seed_factors: dict = None
+    layout: tuple = None
 
 
-def xi_table(phi, xi, decimals=6):
-    """Combine xi_Z samples (seeds, window pieces) per volume fraction.
+def _seed_effects(idx, seeds, logx, iters=50):
+    """Least-squares ``log x = a[idx] + b[seed]`` with ``sum b = 0``: the b per sample."""
+    keys, sidx = np.unique(seeds, return_inverse=True)
+    b = np.zeros(len(keys))
+    a = np.zeros(idx.max() + 1)
+    for _ in range(iters):
+        a = np.bincount(idx, logx - b[sidx]) / np.bincount(idx)
+        b_new = np.bincount(sidx, logx - a[idx]) / np.bincount(sidx)
+        b_new -= b_new.mean()
+        if np.max(np.abs(b_new - b)) < 1e-12:
+            b = b_new
+            break
+        b = b_new
+    return keys, b, sidx
+
+
+def xi_table(phi, xi, decimals=6, seeds=None):
+    """Combine xi_Z samples (one per run) per volume fraction.
 
     Parameters
     ----------
@@ -79,6 +108,12 @@ def xi_table(phi, xi, decimals=6):
         One entry per sample; equal phi (after rounding to ``decimals``) are pooled.
     decimals : int
         Rounding used to decide that two phi are the same.
+    seeds : array_like, optional
+        The packing seed of each sample. Where at least two seeds each recur at two or
+        more phi and every xi_Z is positive, multiplicative seed effects are removed
+        (module doc, point 2): each sample is divided by its seed's factor
+        ``exp(b(seed))`` (geometric mean 1), and the pooled scatter loses the
+        ``n_seeds - 1`` degrees of freedom the factors took.
 
     Returns
     -------
@@ -86,18 +121,32 @@ def xi_table(phi, xi, decimals=6):
         Sorted by phi. ``std`` is the sample scatter at each phi; ``se`` is
         ``max(std, pooled std)/sqrt(n)``, where the pooled std combines all phi: with two
         or three samples per phi a chance small scatter would otherwise make a peak look
-        significant. Both are nan where only one sample exists.
+        significant. Both are nan where only one sample exists. ``seed_factors`` maps each
+        seed to the factor removed (None: no correction); ``layout`` is the shape
+        :func:`null_threshold` simulates.
     """
     phi, xi = np.round(np.asarray(phi, float), decimals), np.asarray(xi, float)
-    keys = np.unique(phi)
-    groups = [xi[phi == k] for k in keys]
+    keys, idx = np.unique(phi, return_inverse=True)
+    factors, lost, slab = None, 0, None
+    if seeds is not None:
+        seeds = np.asarray(seeds)
+        recurring = [s for s in np.unique(seeds) if len(np.unique(idx[seeds == s])) >= 2]
+        if len(recurring) >= 2 and len(recurring) == len(np.unique(seeds)) and np.all(xi > 0):
+            skeys, b, sidx = _seed_effects(idx, seeds, np.log(xi))
+            xi = xi / np.exp(b[sidx])
+            factors = {k.item() if hasattr(k, "item") else k: float(math.exp(v))
+                       for k, v in zip(skeys, b)}
+            lost, slab = len(skeys) - 1, tuple(int(i) for i in sidx)
+    groups = [xi[idx == k] for k in range(len(keys))]
     n = np.array([len(g) for g in groups])
     std = np.array([np.std(g, ddof=1) if len(g) > 1 else math.nan for g in groups])
     dof = np.where(n > 1, n - 1, 0)
-    pooled = math.sqrt(np.nansum(dof * std ** 2) / dof.sum()) if dof.sum() else math.nan
+    tot = dof.sum() - lost
+    pooled = math.sqrt(np.nansum(dof * std ** 2) / tot) if tot > 0 else math.nan
     se = np.fmax(std, pooled) / np.sqrt(n)
     se[n < 2] = math.nan
-    return XiTable(keys, np.array([g.mean() for g in groups]), se, n, std)
+    layout = (tuple(int(i) for i in idx), slab)
+    return XiTable(keys, np.array([g.mean() for g in groups]), se, n, std, factors, layout)
 
 
 @dataclass
@@ -116,6 +165,8 @@ class PhiC:
         ``(phi_c, significance)`` of every sign change, best first.
     n_samples : int
         Fewest xi_Z samples at the three volume fractions used.
+    threshold : float
+        The significance a peak had to exceed (:func:`null_threshold`).
     """
 
     value: float
@@ -125,6 +176,7 @@ class PhiC:
     significance: float
     candidates: list
     n_samples: int
+    threshold: float = math.nan
 
 
 def _prominence(x, s, i):
@@ -166,17 +218,63 @@ def _bootstrap_err(phi, x, s, n_boot=N_BOOT, seed=0):
     return float(np.std(z, ddof=1)) if len(z) > 1 else math.inf
 
 
-def find_phic(table, min_significance=MIN_SIGNIFICANCE, dominance=DOMINANCE):
+def _candidates(phi, x, s):
+    """``(significance, phi_c, dm, node)`` of every + to - slope change, best first."""
+    slope = np.diff(x) / np.diff(phi)
+    cands = []
+    for j in range(len(slope) - 1):
+        if slope[j] > 0 >= slope[j + 1]:
+            value, dm = _zero(phi, x, np.array([j + 1]))
+            cands.append((_prominence(x, s, j + 1), float(value[0]), dm[0], j + 1))
+    cands.sort(key=lambda c: -c[0])
+    return cands
+
+
+@functools.lru_cache(maxsize=256)
+def _null_significances(layout, trials):
+    idx, seeds = np.asarray(layout[0]), layout[1]
+    phi = np.arange(idx.max() + 1) * 0.01       # the significance ignores the spacing
+    rng = np.random.default_rng(20261214)
+    best = np.zeros(trials)
+    for t in range(trials):
+        xi = np.exp(0.05 * rng.standard_normal(len(idx)))   # flat xi_Z, 5 % noise
+        tab = xi_table(phi[idx], xi, seeds=None if seeds is None else np.asarray(seeds))
+        c = _candidates(tab.phi, tab.mean, tab.se)
+        best[t] = c[0][0] if c else 0.0
+    return best
+
+
+def null_threshold(table, false_alarm=FALSE_ALARM, trials=N_NULL):
+    """Significance that the best candidate of pure noise exceeds with ``false_alarm``.
+
+    Pure noise of the table's shape: ``table.layout`` (phi index and seed of each
+    sample, as :func:`xi_table` records it; a table built by hand counts ``table.n``
+    samples per phi without seeds), flat xi_Z with independent relative noise, put
+    through :func:`xi_table` and the candidate search as real data are. The significance
+    does not depend on the noise level nor on the phi spacing, only on this shape.
+    Simulated once per shape (``trials`` curves, fixed random seed) and cached.
+    """
+    layout = table.layout
+    if layout is None:
+        layout = (tuple(int(i) for i in np.repeat(np.arange(len(table.n)), table.n)), None)
+    best = _null_significances(layout, trials)
+    return float(np.quantile(best, 1.0 - false_alarm))
+
+
+def find_phic(table, false_alarm=FALSE_ALARM, dominance=DOMINANCE, min_significance=None):
     """phi_c from the peak of xi_Z(phi) (see the module doc for the rule).
 
     Parameters
     ----------
     table : XiTable
         From :func:`xi_table`.
-    min_significance : float
-        Smallest prominence (in standard errors) of an accepted peak.
+    false_alarm : float
+        Probability that pure noise of the table's shape passes the significance
+        threshold (:func:`null_threshold`).
     dominance : float
         Smallest ratio of the best significance to the runner-up's.
+    min_significance : float, optional
+        A fixed threshold instead of the simulated one.
 
     Returns
     -------
@@ -199,22 +297,19 @@ def find_phic(table, min_significance=MIN_SIGNIFICANCE, dominance=DOMINANCE):
         raise InsufficientDataError(
             f"phi = {', '.join(f'{p:g}' for p in few)}: only one xi_Z sample; need >= 2 "
             "(more seeds or pieces of the window) to know the noise")
-    slope = np.diff(x) / np.diff(phi)
-    cands = []
-    for j in range(len(slope) - 1):
-        if slope[j] > 0 >= slope[j + 1]:
-            value, dm = _zero(phi, x, np.array([j + 1]))
-            cands.append((_prominence(x, s, j + 1), float(value[0]), dm[0], j + 1))
+    cands = _candidates(phi, x, s)
     if not cands:
         edge = "highest" if np.argmax(x) == len(x) - 1 else "lowest"
         raise NoPeakError(f"xi_Z has no + to - slope change between phi = {phi[0]:g} and "
                           f"{phi[-1]:g} (maximum at the {edge} phi): extend the phi range")
-    cands.sort(key=lambda c: -c[0])
     listing = ", ".join(f"phi={c[1]:.4f} (sig {c[0]:.1f})" for c in cands)
     best = cands[0]
-    if best[0] < min_significance:
+    threshold = (null_threshold(table, false_alarm) if min_significance is None
+                 else float(min_significance))
+    if best[0] < threshold:
         raise NoPeakError(f"no significant peak: best candidate {listing.split(', ')[0]} "
-                          f"< {min_significance:g} standard errors; candidates: {listing}")
+                          f"< {threshold:.2f} standard errors (what pure noise of this shape "
+                          f"exceeds with probability {false_alarm:g}); candidates: {listing}")
     if len(cands) > 1 and best[0] < dominance * cands[1][0]:
         raise AmbiguousPeakError(f"ambiguous peaks: best is not {dominance:g}x the "
                                  f"runner-up; candidates: {listing}")
@@ -223,7 +318,7 @@ def find_phic(table, min_significance=MIN_SIGNIFICANCE, dominance=DOMINANCE):
     err_spacing = float(dm) / 2
     return PhiC(value, math.hypot(err_stat, err_spacing), err_stat, err_spacing,
                 float(sig), [(float(c[1]), float(c[0])) for c in cands],
-                int(table.n[k - 1:k + 2].min()))
+                int(table.n[k - 1:k + 2].min()), threshold)
 
 
 def seeds_needed(per_seed_std, target_se):

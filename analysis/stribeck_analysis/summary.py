@@ -100,6 +100,28 @@ def ratio_estimate(num, den, min_blocks=MIN_BLOCKS):
     return Estimate(float(r), e.se, e.converged)
 
 
+#: N*V_mean/(Lx*Ly) of both scenes (doc/scenes.md): phi*Z0 in cm, for tables without Z0
+PHI_Z0 = 20 * math.pi / 6 * (0.9 ** 3 + 1.1 ** 3) / 2
+
+
+def phi_inner(params):
+    """phi of the inner-surface convention: ``phi*Z0/(Z0 - (1 - pi/6)*d)``.
+
+    Z0 (the centre-plane convention of doc/scenes.md) is the wall centre distance minus
+    the wall grains' volume per area, ``(pi/6)*d`` for the square layers of the scenes; the
+    distance of the walls' inner surfaces is the centre distance minus ``d``. Taken from
+    ``params["phi_inner"]`` where the deck wrote it; otherwise derived from ``Z0`` and
+    ``d`` (or, for older tables without them, ``Z0 = PHI_Z0/phi`` and ``d = 1``, true of
+    both scenes).
+    """
+    if "phi_inner" in params:
+        return params["phi_inner"]
+    phi = params["phi"]
+    z0 = params.get("Z0", PHI_Z0 / phi)
+    d = params.get("d", 1.0)
+    return phi * z0 / (z0 - (1 - math.pi / 6) * d)
+
+
 def lambda_sh(params):
     """``lambda_SH = m*gamman*Vc/(Kn*d)``; inf for CH (``Vc = inf``)."""
     return params["m"] * params["gamman"] * params["Vc"] / (params["Kn"] * params["d"])

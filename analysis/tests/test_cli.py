@@ -97,7 +97,9 @@ def test_phic_end_to_end(tmp_path):
     (row,) = table(proc.stdout, "# model")
     assert row["status"] == "ok" and row["n_phi"] == "9"
     assert abs(float(row["phi_c"]) - 0.607) <= float(row["err"]) <= 0.004
-    assert int(row["samples_needed"]) >= 4
+    # one sample per run (2 seeds per phi); the count the --target formula gives
+    need = 2 * float(row["err_stat"]) ** 2 / (0.003 ** 2 - float(row["err_spacing"]) ** 2)
+    assert int(row["samples_needed"]) == max(2, math.ceil(need))
     assert "read 18/18 runs" in proc.stderr and "read 1/18" not in proc.stderr
     assert png_size(tmp_path / "t.png")[0] == 2 * 3.4 * 150
 
@@ -105,9 +107,11 @@ def test_phic_end_to_end(tmp_path):
 def test_phic_reports_why_not(tmp_path):
     runs = []
     for phi in (0.60, 0.61, 0.62):
-        p = make_params(phi=phi)
-        z = 5 + 0.05 * np.random.default_rng(int(phi * 100)).standard_normal(400)
-        runs.append(write_run(tmp_path / f"r{phi}", p, series(p, np.full(400, 1e4), Z=z)))
+        for seed in (1, 2):     # a run is one xi_Z sample: two seeds per phi
+            p = make_params(phi=phi, seed=seed)
+            z = 5 + 0.05 * np.random.default_rng(int(phi * 100) + seed).standard_normal(400)
+            runs.append(write_run(tmp_path / f"r{phi}_{seed}", p,
+                                  series(p, np.full(400, 1e4), Z=z)))
     (row,) = table(cli("phic", *runs).stdout, "# model")
     assert row["phi_c"] == "-" and row["status"].startswith("NoPeakError")
 

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from stribeck_analysis.phic import (AmbiguousPeakError, InsufficientDataError, NoPeakError,
-                                    PhiC, XiTable, find_phic, phic_samples_needed, seeds_needed,
-                                    xi_table)
+                                    PhiC, XiTable, find_phic, null_threshold, phic_samples_needed,
+                                    seeds_needed, xi_table)
 
 PHI = np.round(np.arange(0.570, 0.6451, 0.005), 6)
 
@@ -115,7 +115,7 @@ def test_error_is_honest_when_peak_node_hops():
         phi, xi = samples(0.6048, 4, 0.03, seed, w=0.02)
         try:
             res = find_phic(xi_table(phi, xi))
-        except AmbiguousPeakError:
+        except (AmbiguousPeakError, NoPeakError):   # 2 of 40 below the 1 % noise threshold
             continue
         pulls.append((res.value - 0.6048) / res.err)
     assert len(pulls) >= 30
@@ -143,3 +143,54 @@ def test_xi_table_pools_equal_phi():
     pooled = math.sqrt((1 * 2.0 + 2 * 3.0) / 3)          # (n-1)-weighted variances
     assert tab.std[0] == pytest.approx(math.sqrt(2)) and tab.std[1] == pytest.approx(math.sqrt(3))
     assert tab.se.tolist() == pytest.approx([pooled / math.sqrt(2), math.sqrt(3) / math.sqrt(3)])
+
+
+def _noise_campaign(rng, seed_spread, noise, n_phi=10, n_seeds=3):
+    """Flat xi_Z of a campaign's shape: one sample per run, seeds recurring at every phi."""
+    phi = np.repeat(np.round(0.55 + 0.01 * np.arange(n_phi), 6), n_seeds)
+    seeds = np.tile(np.arange(1, n_seeds + 1), n_phi)
+    factor = 1 + seed_spread * rng.standard_normal(n_seeds)
+    xi = 0.1 * factor[seeds - 1] * (1 + noise * rng.standard_normal(len(phi)))
+    return phi, xi, seeds
+
+
+@pytest.mark.parametrize("seed_spread,noise", [(0.0, 0.05), (0.02, 0.01), (0.02, 0.05)])
+def test_false_alarm_rate_on_pure_noise(seed_spread, noise):
+    """Pure noise of a campaign's shape yields a phi_c in at most 1 % of the trials.
+
+    10 phi x 3 seeds, one xi_Z per run; with and without seeds that sit 2 % apart at
+    every phi (the case that raised the old fixed threshold of 2 to 18-23 %). 1500 trials:
+    at a true rate of 1 % the count is 15 +- 3.9, so 27 (1.8 %) is a 3-sigma bound.
+    """
+    rng = np.random.default_rng(7)
+    hits = 0
+    for _ in range(1500):
+        phi, xi, seeds = _noise_campaign(rng, seed_spread, noise)
+        try:
+            find_phic(xi_table(phi, xi, seeds=seeds))
+            hits += 1
+        except (NoPeakError, AmbiguousPeakError):
+            pass
+    assert hits <= 27
+
+
+def test_seed_effects_removed_and_counted():
+    """A seed 3 % high at every phi is divided out; the peak is found as without it."""
+    rng = np.random.default_rng(3)
+    phi = np.repeat(PHI, 3)
+    seeds = np.tile([1, 2, 3], len(PHI))
+    clean = peak(phi, 0.6073) * (1 + 0.01 * rng.standard_normal(len(phi)))
+    biased = clean * np.where(seeds == 2, 1.03, 1.0)
+    tab = xi_table(phi, biased, seeds=seeds)
+    f = tab.seed_factors
+    assert f[2] / f[1] == pytest.approx(1.03, rel=0.01) and f[3] / f[1] == pytest.approx(1, abs=0.01)
+    assert math.prod(f.values()) == pytest.approx(1.0)
+    ref = find_phic(xi_table(phi, clean, seeds=seeds))
+    assert find_phic(tab).value == pytest.approx(ref.value, abs=1e-3)
+
+
+def test_threshold_grows_with_the_number_of_bumps():
+    """Picking the best of more candidates needs a higher threshold (look-elsewhere)."""
+    few = null_threshold(table(np.zeros(6), n=3))
+    many = null_threshold(table(np.zeros(16), n=3))
+    assert 2.0 < few < many
