@@ -25,6 +25,7 @@ build: configure
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(NPROC)
+	@grep -h '^SKIP: ' $(BUILD)/Testing/Temporary/LastTest.log 2>/dev/null | sed 's/^/make test: skipped test: /' || true
 	@if [ -d analysis/tests ]; then \
 	  cd analysis && $(PYTHON) -m pytest -q -p no:cacheprovider tests; fi
 

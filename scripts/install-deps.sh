@@ -6,7 +6,8 @@ set -euo pipefail
 pkgs=(g++ make cmake ccache git xz-utils dpkg-dev
       libopenmpi-dev openmpi-bin
       googletest libgtest-dev
-      python3 python3-numpy python3-scipy python3-matplotlib python3-pytest)
+      python3 python3-numpy python3-scipy python3-matplotlib python3-pytest
+      munge slurmctld slurmd slurm-client)   # the single-node Slurm of the campaign test
 
 missing=()
 for p in "${pkgs[@]}"; do

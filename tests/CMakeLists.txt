@@ -76,3 +76,6 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)
 endif()
+
+# the campaign runner: definitions, kill and resume, Slurm
+include(${CMAKE_CURRENT_SOURCE_DIR}/campaigns.cmake)
