@@ -106,7 +106,7 @@ def cmd_phic(a, runs):
     from . import plots
     curves = _curves([r if hasattr(r, "xi_Z_pieces") else summarize(r, a.pieces)
                       for r in runs], a.convention)
-    hdr = list(CURVE_KEYS) + "lambda_SH n_phi phi_c err err_stat err_spacing significance " \
+    hdr = list(CURVE_KEYS) + "lambda_SH n_phi runs phi_c err err_stat err_spacing significance " \
                              "threshold samples_needed status".split()
     rows = []
     for key, lam, tab, res, why in curves:
@@ -118,7 +118,8 @@ def cmd_phic(a, runs):
                 print(f"warning: {e}", file=sys.stderr)
         vals = ((res.value, res.err, res.err_stat, res.err_spacing, res.significance,
                  res.threshold) if res else ("-",) * 6)
-        rows.append(tuple(key.values()) + (lam, len(tab.phi)) + vals + (need, why))
+        rows.append(tuple(key.values()) + (lam, len(tab.phi), int(tab.n.sum())) + vals
+                    + (need, why))
     _table(hdr, rows)
     if a.verbose:
         for key, _, tab, _, _ in curves:
