@@ -72,6 +72,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/computes.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/computes.cmake)
 endif()
 
+# tests of the timestep advisor (compute dt/granular, fix dt/check)
+include(${CMAKE_CURRENT_SOURCE_DIR}/timestep.cmake)
+
 # tests of the scene decks (examples/prepare, examples/shear, examples/regression)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)

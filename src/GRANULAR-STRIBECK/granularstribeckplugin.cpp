@@ -11,7 +11,9 @@
 #include "version.h"
 
 #include "compute_contact_fluct.h"
+#include "compute_dt_granular.h"
 #include "compute_stress_wall.h"
+#include "fix_dt_check.h"
 #include "pair_gran_hertz_history_stribeck.h"
 
 using namespace LAMMPS_NS;
@@ -32,6 +34,16 @@ static Pair *pair_gran_hertz_history_stribeck_creator(LAMMPS *lmp)
 static Compute *compute_contact_fluct_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new ComputeContactFluct(lmp, argc, argv);
+}
+
+static Compute *compute_dt_granular_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeDtGranular(lmp, argc, argv);
+}
+
+static Fix *fix_dt_check_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixDtCheck(lmp, argc, argv);
 }
 
 static Compute *compute_stress_wall_creator(LAMMPS *lmp, int argc, char **argv)
@@ -72,5 +84,17 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "stress/wall";
   plugin.info = "wall stresses from granular pair forces v0.1";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_stress_wall_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "dt/granular";
+  plugin.info = "stable timestep of velocity Verlet on the current granular contacts v0.1";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dt_granular_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "dt/check";
+  plugin.info = "stops a run whose timestep exceeds the stable limit v0.1";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dt_check_creator;
   (*register_plugin)(&plugin, lmp);
 }

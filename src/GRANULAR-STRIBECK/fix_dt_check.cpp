@@ -1,0 +1,158 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+   GRANULAR-STRIBECK plugin package; see its README.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   every N steps (and at the start of a run): the atoms are all there and finite, and the
+   timestep is at most factor times the limit of a compute dt/granular; an error otherwise.
+   Defined before the fixes that sample the run (fix ave/time), it speaks first.
+------------------------------------------------------------------------- */
+
+#include "fix_dt_check.h"
+
+#include "atom.h"
+#include "compute.h"
+#include "error.h"
+#include "modify.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixDtCheck::FixDtCheck(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), idcompute(nullptr), compute(nullptr), factor(1.0), limit(0.0),
+    natoms0(0)
+{
+  if (narg < 5) utils::missing_cmd_args(FLERR, "fix dt/check", error);
+  nevery = utils::inumeric(FLERR, arg[3], false, lmp);
+  if (nevery <= 0) error->all(FLERR, "Fix dt/check N {}: must be > 0", nevery);
+  if (!utils::strmatch(arg[4], "^c_"))
+    error->all(FLERR, "Fix dt/check {}: expected c_ID of a compute dt/granular", arg[4]);
+  idcompute = utils::strdup(arg[4] + 2);
+
+  int iarg = 5;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "factor") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix dt/check factor", error);
+      factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(factor > 0.0)) error->all(FLERR, "Fix dt/check factor {}: must be > 0", factor);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Fix dt/check: unknown keyword {}", arg[iarg]);
+  }
+
+  scalar_flag = 1;
+  global_freq = nevery;
+  extscalar = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixDtCheck::~FixDtCheck()
+{
+  delete[] idcompute;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDtCheck::setmask()
+{
+  return END_OF_STEP;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDtCheck::init()
+{
+  compute = modify->get_compute_by_id(idcompute);
+  if (!compute) error->all(FLERR, "Fix dt/check: compute {} does not exist", idcompute);
+  if (strcmp(compute->style, "dt/granular") != 0)
+    error->all(FLERR, "Fix dt/check: compute {} is of style {}, not dt/granular", idcompute,
+               compute->style);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDtCheck::setup(int /*vflag*/)
+{
+  natoms0 = atom->natoms;
+  check();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDtCheck::end_of_step()
+{
+  check();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDtCheck::check()
+{
+  const double dt = update->dt;
+  const bigint step = update->ntimestep;
+
+  bigint nlocal = atom->nlocal, natoms;
+  MPI_Allreduce(&nlocal, &natoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (natoms != natoms0) {
+    if (limit > 0.0)
+      error->all(FLERR,
+                 "Lost atoms at step {}: {} of {} left; timestep {:.6g} s, {:.3g} x the "
+                 "stable limit {:.6g} s of compute {} at the last check",
+                 step, natoms, natoms0, dt, dt / limit, limit, idcompute);
+    error->all(FLERR, "Lost atoms at step {}: {} of {} left; timestep {:.6g} s", step, natoms,
+               natoms0, dt);
+  }
+
+  double **x = atom->x;
+  double **v = atom->v;
+  tagint *tag = atom->tag;
+  tagint bad = 0, anybad;
+  for (int i = 0; i < atom->nlocal && !bad; i++)
+    for (int d = 0; d < 3; d++)
+      if (!std::isfinite(x[i][d]) || !std::isfinite(v[i][d])) bad = tag[i];
+  MPI_Allreduce(&bad, &anybad, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (anybad)
+    error->all(FLERR,
+               "Atom {} has a non-finite position or velocity at step {}; timestep {:.6g} s, "
+               "stable limit {:.6g} s of compute {} at the last check",
+               anybad, step, dt, limit, idcompute);
+
+  modify->clearstep_compute();
+  if (!(compute->invoked_flag & Compute::INVOKED_SCALAR)) {
+    compute->compute_scalar();
+    compute->invoked_flag |= Compute::INVOKED_SCALAR;
+  }
+  limit = compute->scalar;
+  if (dt > factor * limit) {
+    if (!(compute->invoked_flag & Compute::INVOKED_VECTOR)) {
+      compute->compute_vector();
+      compute->invoked_flag |= Compute::INVOKED_VECTOR;
+    }
+    const double *info = compute->vector;
+    error->all(FLERR,
+               "Timestep {:.6g} s exceeds {} x the stable limit {:.6g} s of compute {} at step "
+               "{} ({:.3g} x; damping part {:.4g} s, elastic part {:.4g} s, grain {} with {} "
+               "contacts, largest overlap {:.4g}): lower the timestep",
+               dt, factor, limit, idcompute, step, dt / limit, info[1], info[2],
+               (tagint) info[4], (int) info[5], info[6]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixDtCheck::compute_scalar()
+{
+  return (limit > 0.0) ? update->dt / limit : 0.0;
+}
