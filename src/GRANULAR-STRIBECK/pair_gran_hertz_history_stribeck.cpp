@@ -325,16 +325,14 @@ void PairGranHertzHistoryStribeck::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   global settings:
-   Kn Kt gamma_n gamma_t mu0 dampflag vc Vc [limit_damping]
-   the first six arguments mean what they mean for gran/hertz/history
+   global settings: Kn Kt gamma_n gamma_t mu0 dampflag [vc Vc] [limit_damping]
+   the first six arguments and limit_damping mean what they mean for gran/hertz/history;
+   without vc (default inf) the pair style is gran/hertz/history
 ------------------------------------------------------------------------- */
 
 void PairGranHertzHistoryStribeck::settings(int narg, char **arg)
 {
-  if (narg < 6)
-    error->all(FLERR, "Illegal pair_style {} command: expected Kn Kt gamma_n gamma_t mu0 "
-               "dampflag vc Vc [limit_damping], got {} argument(s)", STYLE, narg);
+  if (narg < 6) utils::missing_cmd_args(FLERR, std::string("pair_style ") + STYLE, error);
 
   kn = utils::numeric(FLERR, arg[0], false, lmp);
   if (strcmp(arg[1], "NULL") == 0)
@@ -363,13 +361,15 @@ void PairGranHertzHistoryStribeck::settings(int narg, char **arg)
   if (dampflag < 0 || dampflag > 1)
     error->all(FLERR, "Illegal pair_style {} dampflag {}: must be 0 or 1", STYLE, arg[5]);
 
-  bool have_vc = false;
+  // optional keywords; a second pair_style command starts again from the defaults
+
+  vc = std::numeric_limits<double>::infinity();
   limit_damping = 0;
   int iarg = 6;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "vc") == 0) {
-      if (iarg + 1 >= narg)
-        error->all(FLERR, "Illegal pair_style {} command: keyword vc needs a value", STYLE);
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, std::string("pair_style ") + STYLE + " vc", error);
       if (strcmp(arg[iarg + 1], "inf") == 0)
         vc = std::numeric_limits<double>::infinity();
       else
@@ -377,17 +377,13 @@ void PairGranHertzHistoryStribeck::settings(int narg, char **arg)
       if (!(vc >= 0.0))
         error->all(FLERR, "Illegal pair_style {} vc {}: must be >= 0 or inf", STYLE,
                    arg[iarg + 1]);
-      have_vc = true;
       iarg += 2;
     } else if (strcmp(arg[iarg], "limit_damping") == 0) {
       limit_damping = 1;
       iarg++;
     } else
-      error->all(FLERR, "Illegal pair_style {} command: unknown keyword {}", STYLE, arg[iarg]);
+      error->all(FLERR, "Unknown pair_style {} keyword: {}", STYLE, arg[iarg]);
   }
-  if (!have_vc)
-    error->all(FLERR, "Illegal pair_style {} command: keyword vc (onset speed Vc, a number "
-               ">= 0 or inf) is required", STYLE);
 
   // convert Kn and Kt from pressure units to force/distance^2
 
