@@ -8,9 +8,9 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
-   contact numbers as in compute contact/atom (GRANULAR package), reduced over the group,
-   plus running statistics of the mean contact number Z over time: the fluctuation xi_Z
-   whose peak Lo & Tsai use to locate the critical volume fraction
+   contact numbers as in compute contact/atom (GRANULAR package), reduced over the group:
+   mean contact number Z, its spread over the atoms and the rattler fraction of this step.
+   Stateless: the fluctuation xi_Z of Z over time is left to fix ave/time (see its page).
 ------------------------------------------------------------------------- */
 
 #include "compute_contact_fluct.h"
@@ -33,17 +33,12 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 ComputeContactFluct::ComputeContactFluct(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), list(nullptr), contact(nullptr), last_sample(-1), nsample(0),
-    zmean(0.0), zm2(0.0)
+    Compute(lmp, narg, arg), list(nullptr), contact(nullptr)
 {
-  if (narg != 3)
-    error->all(FLERR,
-               "Illegal compute contact/fluct command: expected no arguments after "
-               "the style name, got {}",
-               narg - 3);
+  if (narg > 3) error->all(FLERR, "Unknown compute contact/fluct keyword: {}", arg[3]);
 
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 3;
   extvector = 0;
   comm_reverse = 1;
 
@@ -87,9 +82,7 @@ void ComputeContactFluct::init_list(int /*id*/, NeighList *ptr)
    vector[0] = Z, mean contact number of the group atoms
    vector[1] = population standard deviation of their contact numbers
    vector[2] = fraction of rattlers (fewer than 2 contacts)
-   vector[3] = running mean of Z over the samples
-   vector[4] = running sample standard deviation (n-1) of Z, 0 for n < 2
-   vector[5] = n, the number of samples: one per timestep the compute is invoked on
+   all three are of the current configuration only
 ------------------------------------------------------------------------- */
 
 void ComputeContactFluct::compute_vector()
@@ -186,20 +179,6 @@ void ComputeContactFluct::compute_vector()
   vector[0] = z;
   vector[1] = sqrt(std::max(all[2] / all[0] - z * z, 0.0));
   vector[2] = all[3] / all[0];
-
-  // one sample per timestep: Welford's update of mean and sum of squared deviations
-
-  if (update->ntimestep != last_sample) {
-    last_sample = update->ntimestep;
-    nsample++;
-    const double dz = z - zmean;
-    zmean += dz / nsample;
-    zm2 += dz * (z - zmean);
-  }
-
-  vector[3] = zmean;
-  vector[4] = (nsample > 1) ? sqrt(zm2 / (nsample - 1)) : 0.0;
-  vector[5] = nsample;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -20,8 +20,8 @@ ComputeStyle(contact/fluct,ComputeContactFluct);
 
 namespace LAMMPS_NS {
 
-// mean contact number Z of a group, its spread and rattler fraction, and the running mean
-// and standard deviation of Z over the timesteps on which the compute was invoked
+// mean contact number Z of a group, its spread over the atoms and the rattler fraction, of
+// the current configuration (no state: time statistics belong to fix ave/time)
 
 class ComputeContactFluct : public Compute {
  public:
@@ -38,12 +38,6 @@ class ComputeContactFluct : public Compute {
   int nmax;
   class NeighList *list;
   double *contact;    // contact number of each owned and ghost atom
-
-  // running statistics of Z (Welford): samples, mean, sum of squared deviations
-
-  bigint last_sample;    // timestep of the last sample, -1 before the first
-  bigint nsample;
-  double zmean, zm2;
 };
 
 }    // namespace LAMMPS_NS

@@ -33,7 +33,7 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 ComputeStressWall::ComputeStressWall(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), side(AUTO), list(nullptr), pair(nullptr)
+    Compute(lmp, narg, arg), side(AUTO), nz(0), list(nullptr), pair(nullptr)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -46,11 +46,11 @@ ComputeStressWall::ComputeStressWall(LAMMPS *lmp, int narg, char **arg) :
       else if (strcmp(arg[iarg + 1], "upper") == 0)
         side = UPPER;
       else
-        error->all(FLERR, "Illegal compute stress/wall side {}: must be auto, lower or upper",
+        error->all(FLERR, "Unknown compute stress/wall side: {} (auto, lower or upper)",
                    arg[iarg + 1]);
       iarg += 2;
     } else
-      error->all(FLERR, "Illegal compute stress/wall command: unknown keyword {}", arg[iarg]);
+      error->all(FLERR, "Unknown compute stress/wall keyword: {}", arg[iarg]);
   }
 
   vector_flag = 1;
@@ -99,6 +99,10 @@ void ComputeStressWall::init()
       utils::strmatch(force->pair_style, "^gran/hooke/history"))
     neighflags |= NeighConst::REQ_HISTORY;
   neighbor->add_request(this, neighflags);
+
+  // which side of the packing the wall is on: fixed for the whole run
+
+  nz = outward_normal();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -110,7 +114,7 @@ void ComputeStressWall::init_list(int /*id*/, NeighList *ptr)
 
 /* ----------------------------------------------------------------------
    n_z = +1 for a wall above the packing, -1 below; with side auto, from the mean z
-   of the group atoms and the mean z of all other atoms at this invocation
+   of the group atoms and the mean z of all other atoms when a run starts (init())
 ------------------------------------------------------------------------- */
 
 int ComputeStressWall::outward_normal()
@@ -166,8 +170,6 @@ void ComputeStressWall::compute_vector()
   bool iwall, jwall;
 
   invoked_vector = update->ntimestep;
-
-  const int nz = outward_normal();
 
   // invoke half neighbor list (will copy or build if necessary)
 

@@ -33,7 +33,8 @@ class ComputeStressWall : public Compute {
 
  private:
   enum { AUTO, LOWER, UPPER };
-  int side;    // which side of the packing the wall is on, AUTO: decided at each invocation
+  int side;    // which side of the packing the wall is on, AUTO: decided in init()
+  int nz;      // outward normal of the wall along z, +1 (upper) or -1 (lower)
 
   class NeighList *list;
   class Pair *pair;

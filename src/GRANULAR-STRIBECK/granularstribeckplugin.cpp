@@ -64,7 +64,7 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 
   plugin.style = "compute";
   plugin.name = "contact/fluct";
-  plugin.info = "mean contact number, its spread and its fluctuation over time v0.1";
+  plugin.info = "mean contact number, its spread and the rattler fraction v0.1";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_contact_fluct_creator;
   (*register_plugin)(&plugin, lmp);
 
