@@ -20,6 +20,33 @@ set(LAMMPS_BINARY_DIR "" CACHE PATH
   "build folder of that LAMMPS, holding liblammps.so and lmp (needed for the tests)")
 option(GRANULAR_STRIBECK_TESTS "Build the tests" ON)
 
+# integer sizes: must be those of the LAMMPS that loads the plugin (as in LAMMPS'
+# examples/plugins/LAMMPSInterfacePlugin.cmake); default: what LAMMPS_BINARY_DIR was
+# configured with, else LAMMPS' own default smallbig
+set(_sizes_default smallbig)
+set(_sizes_of_build "")
+if(LAMMPS_BINARY_DIR AND EXISTS ${LAMMPS_BINARY_DIR}/CMakeCache.txt)
+  file(STRINGS ${LAMMPS_BINARY_DIR}/CMakeCache.txt _sizes_line REGEX "^LAMMPS_SIZES:")
+  if(_sizes_line)
+    string(REGEX REPLACE "^LAMMPS_SIZES:[A-Z]+=" "" _sizes_of_build "${_sizes_line}")
+    string(TOLOWER "${_sizes_of_build}" _sizes_of_build)
+    set(_sizes_default ${_sizes_of_build})
+  endif()
+endif()
+set(LAMMPS_SIZES ${_sizes_default} CACHE STRING "LAMMPS integer sizes (smallsmall: all \
+32-bit, smallbig: 64-bit #atoms #timesteps, bigbig: also 64-bit imageint and atom IDs); \
+those of the LAMMPS that loads the plugin")
+set(LAMMPS_SIZES_VALUES smallbig bigbig smallsmall)
+set_property(CACHE LAMMPS_SIZES PROPERTY STRINGS ${LAMMPS_SIZES_VALUES})
+string(TOLOWER "${LAMMPS_SIZES}" LAMMPS_SIZES)
+if(NOT LAMMPS_SIZES IN_LIST LAMMPS_SIZES_VALUES)
+  message(FATAL_ERROR "LAMMPS_SIZES=${LAMMPS_SIZES}: must be one of ${LAMMPS_SIZES_VALUES}")
+endif()
+if(_sizes_of_build AND NOT LAMMPS_SIZES STREQUAL _sizes_of_build)
+  message(FATAL_ERROR "LAMMPS_SIZES=${LAMMPS_SIZES}, but ${LAMMPS_BINARY_DIR} was configured "
+    "with LAMMPS_SIZES=${_sizes_of_build}: a plugin must use the sizes of its LAMMPS")
+endif()
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

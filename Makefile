@@ -26,7 +26,7 @@ build: configure
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(NPROC)
 	@if [ -d analysis/tests ]; then \
-	  cd analysis && $(PYTHON) -m pytest -q -p no:cacheprovider tests; fi
+	  cd analysis && $(PYTHON) -m pytest -q; fi
 
 demo: build
 	scripts/demo.sh $(BUILD)

@@ -1,6 +1,6 @@
 # Interface target `lammps_headers`: what code compiled against a LAMMPS needs (its headers,
-# MPI, C++17) and LAMMPS_VERSION_NUMBER (e.g. 20250204), parsed from its version.h, for the
-# few places where the plugin must differ between LAMMPS versions.
+# MPI, C++17, the LAMMPS_SIZES define) and LAMMPS_VERSION_NUMBER (e.g. 20250204), parsed
+# from its version.h, for the few places where the plugin must differ between versions.
 
 if(NOT EXISTS ${LAMMPS_SOURCE_DIR}/version.h OR NOT EXISTS ${LAMMPS_SOURCE_DIR}/lammpsplugin.h)
   message(FATAL_ERROR "LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR} is not the src/ folder of a "
@@ -32,7 +32,8 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 add_library(lammps_headers INTERFACE)
 target_include_directories(lammps_headers INTERFACE ${LAMMPS_SOURCE_DIR}
   ${LAMMPS_SOURCE_DIR}/GRANULAR)
+string(TOUPPER ${LAMMPS_SIZES} _sizes_def)
 target_compile_definitions(lammps_headers INTERFACE
-  LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER} LAMMPS_SMALLBIG)
+  LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER} LAMMPS_${_sizes_def})
 target_compile_features(lammps_headers INTERFACE cxx_std_17)
 target_link_libraries(lammps_headers INTERFACE MPI::MPI_CXX)

@@ -39,6 +39,7 @@ ExternalProject_Add(stock_lammps
     -DBUILD_MPI=on
     -DPKG_GRANULAR=on
     -DPKG_PLUGIN=on
+    -DLAMMPS_SIZES=${LAMMPS_SIZES}
     ${_launcher}
     # liblammps.so.0 has the soname of Debian's liblammps0: make lmp find this build's
     # library even after an install, never the system one

@@ -3,9 +3,10 @@
 #
 #   cmake/get-stock-lammps.sh DEBIAN_VERSION DEST_DIR
 #
-# Downloads with `apt-get source --download-only lammps=DEBIAN_VERSION` (a deb-src entry
-# is written to a file of this project's own under /etc/apt/sources.list.d/), checks the
-# upstream ("orig") tarball against a pinned SHA-256 and unpacks it into DEST_DIR.  Debian's
+# Downloads with `apt-get source --download-only lammps=DEBIAN_VERSION` through a private
+# apt configuration in DEST_DIR/apt (its own sources list, package lists and cache: no root
+# needed, nothing written under /etc or /var), checks the upstream ("orig") tarball against
+# a pinned SHA-256 and unpacks it into DEST_DIR.  Debian's
 # patches are not applied: the LAMMPS built from it is stock upstream code.  The tarball is
 # kept in ${GRANULAR_STRIBECK_CACHE:-$HOME/.cache/granular-stribeck} so a fresh clone does
 # not download it again.  Prints the path of the unpacked tree (holding src/ and cmake/).
@@ -55,25 +56,22 @@ have_tarball() {
 
 if ! have_tarball; then
   rm -f "$cache/$orig"
-  list=/etc/apt/sources.list.d/granular-stribeck-lammps-src-$suite.sources
-  if [ ! -f "$list" ]; then
-    if [ "$(id -u)" -ne 0 ]; then
-      echo "get-stock-lammps: need root to write $list (or pass -D LAMMPS_SOURCE_DIR)" >&2
-      exit 1
-    fi
-    cat > "$list" <<SRC
-# written by GRANULAR-STRIBECK cmake/get-stock-lammps.sh: source packages only
-Types: deb-src
-URIs: http://deb.debian.org/debian
-Suites: $suite
-Components: main
-Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
-SRC
-  fi
-  apt-get update -q >&2
+  # a private apt: the system's keyring and dpkg status are read, nothing system-wide is
+  # written (APT::Sandbox::User: apt as root would drop to the _apt user, who cannot write
+  # into the build folder of an ordinary user)
+  apt=$dest/apt
+  mkdir -p "$apt/sources.list.d" "$apt/lists/partial" "$apt/cache/archives/partial"
+  echo "deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg]" \
+       "http://deb.debian.org/debian $suite main" > "$apt/sources.list"
+  aptopts=(-o Dir::Etc::sourcelist="$apt/sources.list"
+           -o Dir::Etc::sourceparts="$apt/sources.list.d"
+           -o Dir::State::Lists="$apt/lists"
+           -o Dir::Cache="$apt/cache" -o Dir::Cache::pkgcache= -o Dir::Cache::srcpkgcache=
+           -o APT::Sandbox::User="$(id -un)")
+  apt-get "${aptopts[@]}" update -q >&2
   # The .dsc of some releases is missing from the archive (answers 404) while the orig
   # tarball downloads: apt-get then exits non-zero, so judge by the tarball and its checksum.
-  (cd "$cache" && apt-get source --download-only "lammps=$version" >&2) || true
+  (cd "$cache" && apt-get "${aptopts[@]}" source --download-only "lammps=$version" >&2) || true
   if ! have_tarball; then
     echo "get-stock-lammps: could not download $orig with the expected SHA-256" >&2
     exit 1

@@ -1,12 +1,15 @@
 #!/bin/bash
 # Install, from Debian's archive, what building and testing GRANULAR-STRIBECK needs.
 # Idempotent: does nothing when every package is present.  Needs root (or sudo) when not.
+# (The LAMMPS source package is fetched at configure time by cmake/get-stock-lammps.sh
+# through a private apt configuration in the build folder: no root needed there.)
 set -euo pipefail
 
 pkgs=(g++ make cmake ccache git xz-utils dpkg-dev
       libopenmpi-dev openmpi-bin
       googletest libgtest-dev
-      python3 python3-numpy python3-scipy python3-matplotlib python3-pytest)
+      python3 python3-numpy python3-scipy python3-matplotlib python3-pytest
+      python3-venv python3-pip python3-setuptools)
 
 missing=()
 for p in "${pkgs[@]}"; do
