@@ -31,7 +31,8 @@ target_include_directories(test_pair_stribeck PRIVATE ${PROJECT_SOURCE_DIR}/src/
 target_link_libraries(test_pair_stribeck PRIVATE lammps_lib GTest::gtest)
 target_compile_definitions(test_pair_stribeck PRIVATE
   GS_PLUGIN="${PLUGIN}" GS_EXAMPLES="${EXAMPLES}"
-  GS_WRONG_PLUGIN="$<TARGET_FILE:granularstribeck_wrongversion>")
+  GS_WRONG_PLUGIN="$<TARGET_FILE:granularstribeck_wrongversion>"
+  GS_NOT_A_PLUGIN="${LAMMPS_BINARY_DIR}/liblammps${CMAKE_SHARED_LIBRARY_SUFFIX}")
 add_dependencies(test_pair_stribeck granularstribeckplugin granularstribeck_wrongversion)
 
 add_test(NAME pair_stribeck_np1 COMMAND test_pair_stribeck)
@@ -64,8 +65,42 @@ set_tests_properties(plugin_autoload soname_guard PROPERTIES ENVIRONMENT "${MPI_
 # the project refuses to configure in its source folder
 add_test(NAME insource_refused COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/insource.sh ${PROJECT_SOURCE_DIR})
 
-# 3. bad input: the lmp executable must stop with an ERROR naming the problem, exit code 1
-include(${CMAKE_CURRENT_SOURCE_DIR}/errors.cmake)
+# 3. bad input: LAMMPS must stop with an ERROR naming the problem, one LAMMPS instance per
+# case in one process; and once through the lmp executable: exit status 1
+add_executable(test_errors test_errors.cpp lammps_fixture.cpp)
+target_link_libraries(test_errors PRIVATE lammps_lib GTest::gtest)
+target_compile_definitions(test_errors PRIVATE GS_PLUGIN="${PLUGIN}")
+add_dependencies(test_errors granularstribeckplugin)
+add_test(NAME errors_np1 COMMAND test_errors)
+add_test(NAME errors_np2 COMMAND ${MPIEXEC_PROGRAM} -np 2 $<TARGET_FILE:test_errors>)
+add_test(NAME error_exit_status
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh
+          "Illegal pair_style gran/hertz/history/stribeck vc command: missing argument"
+          ${LMP_EXE} -nocite -log none -var plugin ${PLUGIN}
+          -in ${CMAKE_CURRENT_SOURCE_DIR}/errors/in.vc-without-value)
+set_tests_properties(errors_np1 errors_np2 error_exit_status PROPERTIES ENVIRONMENT "${MPI_ENV}")
+
+# 4. drop-in: LAMMPS' own examples/pour/in.pour.2d with gran/hertz/history replaced by
+# gran/hertz/history/stribeck, nothing else changed, gives stock's numbers digit for digit
+set(POUR_DECK ${LAMMPS_SOURCE_DIR}/../examples/pour/in.pour.2d)
+if(EXISTS ${POUR_DECK})
+  add_test(NAME dropin_pour2d
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dropin.sh ${LMP_EXE}
+            $<TARGET_FILE_DIR:granularstribeckplugin> ${POUR_DECK})
+  set_tests_properties(dropin_pour2d PROPERTIES ENVIRONMENT "${MPI_ENV}")
+endif()
+
+# 5. configure as a user without root, against a given LAMMPS: nothing written outside
+# the build folder (skipped where no such user can be switched to)
+add_test(NAME configure_nonroot
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/configure_nonroot.sh ${PROJECT_SOURCE_DIR}
+          ${LAMMPS_SOURCE_DIR} ${LAMMPS_BINARY_DIR})
+set_tests_properties(configure_nonroot PROPERTIES SKIP_RETURN_CODE 77)
+
+# 6. the analysis package installs into a venv and its console script runs
+add_test(NAME analysis_install
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/analysis_install.sh ${PROJECT_SOURCE_DIR}/analysis
+          ${PROJECT_SOURCE_DIR}/analysis/tests/fixtures/sh_quake)
 
 # tests of the computes (compute contact/fluct, compute stress/wall, pair energy)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/computes.cmake)

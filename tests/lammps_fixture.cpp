@@ -45,12 +45,14 @@ LammpsRun::~LammpsRun()
   lammps_close(handle);
 }
 
-std::string LammpsRun::error_of(const std::string &cmd)
+std::string LammpsRun::error_of(const std::string &cmds, int *type)
 {
-  lammps_commands_string(handle, cmd.c_str());
+  lammps_commands_string(handle, cmds.c_str());
+  if (type) *type = 0;
   if (!lammps_has_error(handle)) return "";
   char buf[2048];
-  lammps_get_last_error_message(handle, buf, sizeof(buf));
+  int t = lammps_get_last_error_message(handle, buf, sizeof(buf));
+  if (type) *type = t;
   return buf;
 }
 
@@ -95,6 +97,36 @@ int LammpsRun::me() const
   int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   return me;
+}
+
+void setup_two_spheres(LammpsRun &lmp, const TwoSpheres &spec)
+{
+  const int k = spec.axis - 'x';
+  if (k < 0 || k > 2) throw std::invalid_argument("TwoSpheres: axis must be x, y or z");
+  double lo[3] = {5.0, 5.0, 5.0}, hi[3] = {5.0, 5.0, 5.0};
+  lo[k] -= 0.5 * spec.distance;
+  hi[k] += 0.5 * spec.distance;
+  lmp.command(strf(R"(
+    units cgs
+    atom_style %s
+    atom_modify map array
+    boundary %s
+    newton %s
+    %s
+    region box block 0 10 0 10 0 10
+    create_box 1 box
+    create_atoms 1 single %.17g %.17g %.17g
+    create_atoms 1 single %.17g %.17g %.17g
+    group lower id 1
+    group upper id 2)",
+                   spec.atom_style.c_str(), spec.boundary.c_str(), spec.newton.c_str(),
+                   spec.ghost_velocities ? "comm_modify vel yes" : "", lo[0], lo[1], lo[2],
+                   hi[0], hi[1], hi[2]));
+  if (spec.atom_style == "atomic")
+    lmp.command("mass * 1.0");
+  else
+    lmp.command(strf("set atom * diameter %.17g\nset atom * density %.17g", spec.diameter,
+                     spec.density));
 }
 
 std::vector<std::string> thermo_lines(const std::string &logfile)

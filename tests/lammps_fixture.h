@@ -23,7 +23,9 @@ class LammpsRun {
   LammpsRun &operator=(const LammpsRun &) = delete;
 
   void command(const std::string &cmd);    // throws LammpsError on a LAMMPS error
-  std::string error_of(const std::string &cmd);    // the error message, "" if none
+  // the error message of the first failing command of `cmds` ("" if none) and, through
+  // `type`, its kind: 1 for error->all() (every rank), 2 for error->one()
+  std::string error_of(const std::string &cmds, int *type = nullptr);
   // run an input file with -var style index variables
   void file(const std::string &path, const std::map<std::string, std::string> &vars = {});
   // plugin load, and check that the pair style is then known (plugin load alone is silent)
@@ -35,6 +37,21 @@ class LammpsRun {
   int me() const;
   void *handle;
 };
+
+// two spheres in a 10 cm cubic box, cgs units, their centres `distance` apart along
+// `axis` around the box centre (5, 5, 5): atom 1 below, atom 2 above; groups lower (atom 1)
+// and upper (atom 2); atom_modify map array; both at rest
+struct TwoSpheres {
+  double distance = 0.99;               // centre distance (cm); < 1: overlapping
+  char axis = 'x';
+  double diameter = 1.0;                // cm
+  double density = 1.0;                 // g/cm^3
+  std::string atom_style = "sphere";    // "atomic": no radius, mass 1 instead
+  std::string boundary = "p p p";
+  std::string newton = "on";
+  bool ghost_velocities = true;         // comm_modify vel yes
+};
+void setup_two_spheres(LammpsRun &lmp, const TwoSpheres &spec = {});
 
 // the thermo lines (between the "Step" header and "Loop time") of a LAMMPS log file
 std::vector<std::string> thermo_lines(const std::string &logfile);

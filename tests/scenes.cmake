@@ -7,6 +7,8 @@ set(_scenes_dir ${CMAKE_CURRENT_BINARY_DIR}/scenes)
 set(_scenes_src ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 set(_py /usr/bin/python3)
 set(_pack quick_phi0.63_seed1)
+# the Python checks read the outputs with the analysis package's readers
+set(_pyenv PYTHONPATH=${PROJECT_SOURCE_DIR}/analysis)
 file(MAKE_DIRECTORY ${_scenes_dir})
 
 # 1. the prepared packing: the deck's own report (phi, no overlap at the start), then
@@ -26,7 +28,7 @@ add_test(NAME scenes_packing_atoms
   COMMAND ${_py} ${_scenes_src}/check_packing.py atoms ${_pack} 0.63 500 5
   WORKING_DIRECTORY ${_scenes_dir})
 set_tests_properties(scenes_packing_phi scenes_packing_overlap scenes_packing_atoms
-  PROPERTIES FIXTURES_REQUIRED scenes_packing)
+  PROPERTIES FIXTURES_REQUIRED scenes_packing ENVIRONMENT "${_pyenv}")
 
 # 2. a short CH run is reproducible from the seed on 1 rank; its outputs follow the contract
 add_test(NAME scenes_shear_repro
@@ -42,7 +44,7 @@ foreach(np 1 2)
             ${MPIEXEC_PROGRAM}
     WORKING_DIRECTORY ${_scenes_dir})
   set_tests_properties(scenes_regression_np${np} PROPERTIES
-    FIXTURES_REQUIRED scenes_packing PROCESSORS ${np} ENVIRONMENT "${MPI_ENV}")
+    FIXTURES_REQUIRED scenes_packing PROCESSORS ${np} ENVIRONMENT "${MPI_ENV};${_pyenv}")
 endforeach()
 set_tests_properties(scenes_regression_np1 PROPERTIES FIXTURES_SETUP scenes_regression)
 
@@ -51,4 +53,4 @@ add_test(NAME scenes_shear_contract
           repro_a repro_a.log reg_np1_sh reg_np1_sh.log
   WORKING_DIRECTORY ${_scenes_dir})
 set_tests_properties(scenes_shear_contract PROPERTIES
-  FIXTURES_REQUIRED "scenes_shear;scenes_regression")
+  FIXTURES_REQUIRED "scenes_shear;scenes_regression" ENVIRONMENT "${_pyenv}")

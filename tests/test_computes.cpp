@@ -37,7 +37,7 @@ static LAMMPS_NS::LAMMPS *lmp_of(LammpsRun &lmp)
 }
 
 // the global vector of a compute (invoked by the library if not current)
-static std::vector<double> cvec(LammpsRun &lmp, const char *id, int n = 6)
+static std::vector<double> cvec(LammpsRun &lmp, const char *id, int n)
 {
   auto v = (double *) lammps_extract_compute(lmp.handle, id, LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR);
   if (!v) throw LammpsError(std::string("no global vector of compute ") + id);
@@ -45,9 +45,19 @@ static std::vector<double> cvec(LammpsRun &lmp, const char *id, int n = 6)
 }
 
 // vector layout of contact/fluct
-enum { Z, SPREAD, RATTLERS, ZMEAN, XIZ, NSAMPLE };
+enum { Z, SPREAD, RATTLERS, NFLUCT };
 // vector layout of stress/wall
-enum { SXZ, SYZ, SZZ, FX, FY, FZ };
+enum { SXZ, SYZ, SZZ, FX, FY, FZ, NWALL };
+
+static std::vector<double> fluct(LammpsRun &lmp, const char *id)
+{
+  return cvec(lmp, id, NFLUCT);
+}
+
+static std::vector<double> wall(LammpsRun &lmp, const char *id)
+{
+  return cvec(lmp, id, NWALL);
+}
 
 // =======================================================================================
 // compute contact/fluct on simple cubic lattices, 4x4x4 in a fully periodic box
@@ -106,13 +116,10 @@ TEST_P(Lattice, CompressedLatticeHasSixContacts)
   scale(lmp, 0.99, 0.99, 0.99);
   lmp.command("compute fl all contact/fluct");
   lmp.command("run 0");
-  auto v = cvec(lmp, "fl");
+  auto v = fluct(lmp, "fl");
   EXPECT_EQ(v[Z], 6.0);
   EXPECT_EQ(v[SPREAD], 0.0);
   EXPECT_EQ(v[RATTLERS], 0.0);
-  EXPECT_EQ(v[ZMEAN], 6.0);
-  EXPECT_EQ(v[XIZ], 0.0);
-  EXPECT_EQ(v[NSAMPLE], 1.0);
 }
 
 TEST_P(Lattice, ExpandedLatticeIsAllRattlers)
@@ -122,7 +129,7 @@ TEST_P(Lattice, ExpandedLatticeIsAllRattlers)
   scale(lmp, 1.01, 1.01, 1.01);
   lmp.command("compute fl all contact/fluct");
   lmp.command("run 0");
-  auto v = cvec(lmp, "fl");
+  auto v = fluct(lmp, "fl");
   EXPECT_EQ(v[Z], 0.0);
   EXPECT_EQ(v[SPREAD], 0.0);
   EXPECT_EQ(v[RATTLERS], 1.0);
@@ -150,16 +157,16 @@ TEST_P(Lattice, MixedLayersGiveExactMoments)
   lmp.command("run 0");
 
   // all 64 atoms: mean (16*6 + 32*1)/64 = 2, mean square (16*36 + 32)/64 = 9.5
-  auto a = cvec(lmp, "all");
+  auto a = fluct(lmp, "all");
   EXPECT_DOUBLE_EQ(a[Z], 2.0);
   EXPECT_DOUBLE_EQ(a[SPREAD], std::sqrt(9.5 - 2.0 * 2.0));
   EXPECT_DOUBLE_EQ(a[RATTLERS], 48.0 / 64.0);
   // the small atoms alone, their contacts with the large atoms included: 32 of 48 have one
-  auto s = cvec(lmp, "small");
+  auto s = fluct(lmp, "small");
   EXPECT_DOUBLE_EQ(s[Z], 2.0 / 3.0);
   EXPECT_DOUBLE_EQ(s[SPREAD], std::sqrt(2.0 / 3.0 - 4.0 / 9.0));
   EXPECT_DOUBLE_EQ(s[RATTLERS], 1.0);
-  auto l = cvec(lmp, "large");
+  auto l = fluct(lmp, "large");
   EXPECT_EQ(l[Z], 6.0);
   EXPECT_EQ(l[SPREAD], 0.0);
   EXPECT_EQ(l[RATTLERS], 0.0);
@@ -170,57 +177,44 @@ TEST_P(Lattice, MixedLayersGiveExactMoments)
   EXPECT_EQ(*red, 128.0);
 }
 
-// Z takes the values 6, 0, 6, 2, 4 (spacing 0.99 or 1.01 along each axis) on successive
-// timesteps; running mean and sample standard deviation against the textbook formulas
+// the compute keeps no state: Z follows the configuration of each step, whatever was
+// invoked before (Z = 6, 0, 6, 2, 4 for spacings 0.99 or 1.01 along each axis), however
+// often it is invoked on a step; fix ave/time on Z and Z^2 gives the mean and xi_Z of the
+// samples (the recipe of its doc page and of examples/shear/in.shear)
 
-TEST_P(Lattice, RunningMeanAndFluctuationOfZ)
+TEST_P(Lattice, StatelessZAndXiFromFixAveTime)
 {
   LammpsRun lmp;
   setup(lmp, 1.0);
   lmp.command("compute fl all contact/fluct");
-  lmp.command("run 0");    // defines the lists; the first sample follows
+  lmp.command("variable Z equal c_fl[1]");
+  lmp.command("variable Z2 equal c_fl[1]*c_fl[1]");
+  lmp.command("run 0");
+  lmp.command("fix zt all ave/time 1 5 5 v_Z v_Z2");
 
   const double lo = 0.99, hi = 1.01;
   const double s[5][3] = {{lo, lo, lo}, {hi, hi, hi}, {lo, lo, lo}, {lo, hi, hi}, {lo, lo, hi}};
   const double zexp[5] = {6, 0, 6, 2, 4};
   auto compute = lmp_of(lmp)->modify->get_compute_by_id("fl");
   ASSERT_NE(compute, nullptr);
-
-  std::vector<double> zs;
   for (int k = 0; k < 5; k++) {
     scale(lmp, s[k][0], s[k][1], s[k][2]);
     lmp.command("run 1");    // no time integration: the step advances, atoms stay put
-    auto v = cvec(lmp, "fl");
-    zs.push_back(zexp[k]);
-    const double n = zs.size();
-    double sum = 0.0;
-    for (double z : zs) sum += z;
-    const double mean = sum / n;
-    double ss = 0.0;
-    for (double z : zs) ss += (z - mean) * (z - mean);
-    const double xi = (n > 1) ? std::sqrt(ss / (n - 1)) : 0.0;
-
-    EXPECT_EQ(v[Z], zexp[k]) << "sample " << k;
-    EXPECT_EQ(v[NSAMPLE], n);
-    EXPECT_NEAR(v[ZMEAN], mean, 1e-14);
-    EXPECT_NEAR(v[XIZ], xi, 1e-14);
-
-    // invoked again on the same step: the same sample, not a new one
-    compute->compute_vector();
-    EXPECT_EQ(compute->vector[NSAMPLE], n);
-    EXPECT_NEAR(compute->vector[XIZ], xi, 1e-14);
+    EXPECT_EQ(fluct(lmp, "fl")[Z], zexp[k]) << "step " << k;
+    compute->compute_vector();    // invoked again: the same values
+    EXPECT_EQ(compute->vector[Z], zexp[k]);
   }
-  // the last values by hand: mean 18/5, sum of squared deviations 27.2
-  EXPECT_NEAR(compute->vector[ZMEAN], 3.6, 1e-14);
-  EXPECT_NEAR(compute->vector[XIZ], std::sqrt(27.2 / 4.0), 1e-14);
+  // mean 18/5, sum of squared deviations 27.2 over the 5 samples of the fix
+  auto fix = lmp_of(lmp)->modify->get_fix_by_id("zt");
+  ASSERT_NE(fix, nullptr);
+  const double n = 5, zmean = fix->compute_vector(0), z2mean = fix->compute_vector(1);
+  EXPECT_NEAR(zmean, 3.6, 1e-14);
+  EXPECT_NEAR(std::sqrt((z2mean - zmean * zmean) * n / (n - 1)), std::sqrt(27.2 / 4.0), 1e-13);
 
-  // a new configuration on the same step: Z follows it, the statistics do not
+  // a new configuration on the same step: Z follows it at once
   scale(lmp, hi, hi, hi);
   lmp.command("run 0");
-  compute->compute_vector();
-  EXPECT_EQ(compute->vector[Z], 0.0);
-  EXPECT_EQ(compute->vector[NSAMPLE], 5.0);
-  EXPECT_NEAR(compute->vector[ZMEAN], 3.6, 1e-14);
+  EXPECT_EQ(fluct(lmp, "fl")[Z], 0.0);
 }
 
 TEST_P(Lattice, EmptyGroupIsAnError)
@@ -336,8 +330,8 @@ TEST_P(Column, NormalForcesGivePositivePressureOnBothWalls)
 
   const double ftop = fnormal(dtop, rt, 0.5);
   const double fbot = fnormal(db, rb, 0.5);
-  auto t = cvec(lmp, "top");
-  auto b = cvec(lmp, "bot");
+  auto t = wall(lmp, "top");
+  auto b = wall(lmp, "bot");
 
   // the packing pushes the top wall up and the bottom wall down
   EXPECT_NEAR(t[FZ] / ftop, 1.0, 1e-12);
@@ -363,8 +357,8 @@ TEST_P(Column, NormalForcesGivePositivePressureOnBothWalls)
   EXPECT_EQ(ncopy, 1);
 
   // side auto found the top wall above the packing; side lower flips the stresses only
-  EXPECT_EQ(cvec(lmp, "topup"), t);
-  auto tl = cvec(lmp, "toplow");
+  EXPECT_EQ(wall(lmp, "topup"), t);
+  auto tl = wall(lmp, "toplow");
   EXPECT_EQ(tl[SZZ], -t[SZZ]);
   EXPECT_EQ(tl[FZ], t[FZ]);
 }
@@ -386,8 +380,8 @@ TEST_P(Column, FrictionGivesPositiveShearStressOnBothWalls)
 
   const double ftop = fnormal(dtop, rt, 0.5);
   const double fbot = fnormal(db, rb, 0.5);
-  auto t = cvec(lmp, "top");
-  auto b = cvec(lmp, "bot");
+  auto t = wall(lmp, "top");
+  auto b = wall(lmp, "bot");
   EXPECT_NEAR(t[FX] / (mu * ftop), -1.0, 1e-9);    // the top wall is held back along -x
   EXPECT_NEAR(b[FX] / (mu * fbot), 1.0, 1e-9);     // the bottom wall along +x
   EXPECT_NEAR(t[SXZ] / (mu * ftop / area()), 1.0, 1e-9);
@@ -396,6 +390,45 @@ TEST_P(Column, FrictionGivesPositiveShearStressOnBothWalls)
   EXPECT_NEAR(b[SZZ] / (fbot / area()), 1.0, 1e-12);
   EXPECT_NEAR(t[FY], 0.0, 1e-12 * ftop);
   EXPECT_NEAR(b[FY], 0.0, 1e-12 * fbot);
+}
+
+// side auto is decided once per run, when it is set up (init()), not at each invocation:
+// two spheres along z, the compute on the upper one; swapping the two between runs
+// reverses the force on it, and the stress follows only at the next run
+
+TEST(StressWall, SideAutoIsDecidedWhenTheRunIsSetUp)
+{
+  int np;
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  if (np > 1) GTEST_SKIP() << "moves atoms between runs without communication: 1 rank only";
+  LammpsRun lmp;
+  lmp.load_plugin();
+  TwoSpheres spec;
+  spec.axis = 'z';
+  spec.boundary = "p p f";
+  setup_two_spheres(lmp, spec);    // overlap 0.01 cm, atom 2 above atom 1
+  lmp.command(HERTZ_SH);
+  lmp.command("pair_coeff * *");
+  lmp.command("compute w upper stress/wall");
+  lmp.command("thermo_style custom step c_w[3]");
+  lmp.command("run 0");
+  const double fn = 1.5e7 * 0.01 * std::sqrt(0.01 * 0.25), area = 100.0;
+  auto before = wall(lmp, "w");
+  EXPECT_NEAR(before[FZ] / fn, 1.0, 1e-12);    // pushed up
+  EXPECT_NEAR(before[SZZ] * area / fn, 1.0, 1e-12);
+
+  lmp.command("set atom 1 z 5.495");
+  lmp.command("set atom 2 z 4.505");
+  auto compute = lmp_of(lmp)->modify->get_compute_by_id("w");
+  ASSERT_NE(compute, nullptr);
+  compute->compute_vector();    // same run: n_z = +1 still, F_z reversed
+  EXPECT_NEAR(compute->vector[FZ] / fn, -1.0, 1e-12);
+  EXPECT_NEAR(compute->vector[SZZ] * area / fn, -1.0, 1e-12);
+
+  lmp.command("run 0");    // a new run: the wall is now below, n_z = -1
+  auto after = wall(lmp, "w");
+  EXPECT_NEAR(after[FZ] / fn, -1.0, 1e-12);
+  EXPECT_NEAR(after[SZZ] * area / fn, 1.0, 1e-12);
 }
 
 INSTANTIATE_TEST_SUITE_P(Styles, Column,
@@ -436,8 +469,8 @@ TEST_P(Packing, WallForcesAndContactsAgreeWithStockLammps)
   lmp.command("thermo_style custom step c_top[*] c_bot[*] c_botlow[*] c_fl[*] c_red[*] f_frz[*]");
   lmp.command("run 0");
 
-  auto t = cvec(lmp, "top");
-  auto b = cvec(lmp, "bot");
+  auto t = wall(lmp, "top");
+  auto b = wall(lmp, "bot");
   auto frz = lmp_of(lmp)->modify->get_fix_by_id("frz");
   ASSERT_NE(frz, nullptr);
   const double fscale = std::fabs(t[FZ]) + std::fabs(b[FZ]);
@@ -449,9 +482,9 @@ TEST_P(Packing, WallForcesAndContactsAgreeWithStockLammps)
   EXPECT_GT(b[SZZ], 0.0);
   EXPECT_GT(t[SXZ], 0.0);
   EXPECT_GT(b[SXZ], 0.0);
-  EXPECT_EQ(cvec(lmp, "botlow"), b);
+  EXPECT_EQ(wall(lmp, "botlow"), b);
 
-  auto fl = cvec(lmp, "fl");
+  auto fl = fluct(lmp, "fl");
   auto red = cvec(lmp, "red", 3);
   EXPECT_NEAR(fl[Z], red[0], 1e-12);
   EXPECT_NEAR(fl[SPREAD], std::sqrt(red[1] - red[0] * red[0]), 1e-12);
@@ -477,19 +510,10 @@ TEST_P(Energy, TwoSpheresAnalyticThroughEvdwlAndPeAtom)
   const double kn = 1.5e7, kt = 1.0e7, delta = 0.01, reff = 0.25, omega = 50.0, dt = 1e-4;
   LammpsRun lmp;
   lmp.load_plugin();
+  TwoSpheres spec;    // overlap 0.01 cm along x
+  spec.newton = GetParam();
+  setup_two_spheres(lmp, spec);
   lmp.command(strf(R"(
-    units cgs
-    atom_style sphere
-    atom_modify map array
-    boundary p p p
-    newton %s
-    comm_modify vel yes
-    region box block 0 10 0 10 0 10
-    create_box 1 box
-    create_atoms 1 single 4.505 5.0 5.0
-    create_atoms 1 single 5.495 5.0 5.0
-    set atom * diameter 1.0
-    set atom * density 1.0
     pair_style gran/hertz/history/stribeck %g %g 1.5e5 0.0 0.7 0 vc inf
     pair_coeff * *
     set atom 1 omega 0 0 %g
@@ -497,7 +521,7 @@ TEST_P(Energy, TwoSpheresAnalyticThroughEvdwlAndPeAtom)
     compute pea all pe/atom pair
     compute pesum all reduce sum c_pea
     thermo_style custom step evdwl c_pesum)",
-                   GetParam(), kn, kt, omega, dt));
+                   kn, kt, omega, dt));
   lmp.command("run 3");
   const double ph = std::sqrt(delta * reff);
   const double s = 3 * 0.5 * omega * dt;
@@ -513,27 +537,28 @@ TEST_P(Energy, TwoSpheresAnalyticThroughEvdwlAndPeAtom)
 
 // head-on collision, no damping, no friction: kinetic + elastic energy is conserved up to
 // the O(dt^2) error of velocity Verlet; max |E(t) - E(0)|/E(0) over approach, collision and
-// separation, at dt and dt/4.  Measured (1 rank): 1.76e-4 at dt = 4e-5 s (93 steps in
-// contact), 1.02e-5 at 1e-5 s; ratio 17.3
+// separation, at dt and dt/4.  The bounds: velocity Verlet on a harmonic contact of
+// frequency w makes the energy oscillate with a relative amplitude (w*dt)^2/4; a contact
+// that lasts n_c steps is half a period, w*dt = pi/n_c.  Measured (1 rank): 1.76e-4 at
+// dt = 4e-5 s (n_c = 93: bound 2.85e-4), 1.02e-5 at 1e-5 s (n_c = 372: bound 1.78e-5);
+// ratio 17.3 (O(dt^2): 16; required > 8, a margin of 2 for the stiffening Hertz contact)
 
-static double max_energy_drift(double dt)
+struct Drift {
+  double max_rel;    // max |E(t) - E(0)|/E(0), -1 if the collision was not resolved
+  int ncontact;      // thermo steps (every step) with the spheres in contact
+};
+
+static Drift max_energy_drift(double dt)
 {
   const std::string log = scratch(strf("collision_%g.log", dt));
   {
     LammpsRun lmp(log);
     lmp.load_plugin();
+    TwoSpheres spec;    // 0.001 cm apart, approaching at 2 cm/s
+    spec.distance = 1.001;
+    spec.density = 1.854;
+    setup_two_spheres(lmp, spec);
     lmp.command(strf(R"(
-      units cgs
-      atom_style sphere
-      atom_modify map array
-      boundary p p p
-      comm_modify vel yes
-      region box block 0 10 0 10 0 10
-      create_box 1 box
-      create_atoms 1 single 4.4995 5.0 5.0
-      create_atoms 1 single 5.5005 5.0 5.0
-      set atom * diameter 1.0
-      set atom * density 1.854
       pair_style gran/hertz/history/stribeck 1.5e7 NULL 0.0 NULL 0.0 0 vc inf
       pair_coeff * *
       velocity all set 0 0 0
@@ -563,21 +588,25 @@ static double max_energy_drift(double dt)
     if (ncontact < 50) drift = -1.0;    // the collision must be resolved
   }
   MPI_Bcast(&drift, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
-  return drift;
+  MPI_Bcast(&ncontact, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  return {drift, ncontact};
 }
 
 TEST(EnergyConservation, ElasticCollisionDriftShrinksAsDtSquared)
 {
-  const double coarse = max_energy_drift(4e-5);
-  const double fine = max_energy_drift(1e-5);
-  ASSERT_GT(coarse, 0.0);
-  ASSERT_GT(fine, 0.0);
+  const auto coarse = max_energy_drift(4e-5);
+  const auto fine = max_energy_drift(1e-5);
+  ASSERT_GT(coarse.max_rel, 0.0);
+  ASSERT_GT(fine.max_rel, 0.0);
+  auto bound = [](const Drift &d) { return std::pow(M_PI / d.ncontact, 2) / 4.0; };
   if (lmp_rank0())
-    std::printf("max |E(t)-E(0)|/E(0): %.4g at dt = 4e-5 s, %.4g at dt = 1e-5 s, ratio %.3g\n",
-                coarse, fine, coarse / fine);
-  EXPECT_GT(coarse / fine, 8.0) << "drift " << coarse << " at dt, " << fine << " at dt/4";
-  EXPECT_LT(fine, 2e-5);
-  EXPECT_LT(coarse, 4e-4);
+    std::printf("max |E(t)-E(0)|/E(0): %.4g at dt = 4e-5 s (%d steps in contact, bound %.3g), "
+                "%.4g at dt = 1e-5 s (%d, %.3g), ratio %.3g\n",
+                coarse.max_rel, coarse.ncontact, bound(coarse), fine.max_rel, fine.ncontact,
+                bound(fine), coarse.max_rel / fine.max_rel);
+  EXPECT_GT(coarse.max_rel / fine.max_rel, 8.0);
+  EXPECT_LT(coarse.max_rel, bound(coarse));
+  EXPECT_LT(fine.max_rel, bound(fine));
 }
 
 INSTANTIATE_TEST_SUITE_P(Newton, Energy, ::testing::Values("on", "off"));

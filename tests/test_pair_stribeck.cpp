@@ -12,6 +12,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <mpi.h>
 
@@ -21,6 +23,13 @@ using LAMMPS_NS::GranularStribeck::stribeck_mu;
 static const std::string DECK = std::string(GS_EXAMPLES) + "/pair/in.stribeck-shear";
 static const double INF = std::numeric_limits<double>::infinity();
 
+static bool lmp_is_rank0()
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  return me == 0;
+}
+
 // ---------------------------------------------------------------------------------------
 // two spheres of diameter 1 cm at fixed overlap delta; sphere 1 spins about z at omega, so
 // the contact point slides at v_T = R*omega along y; no time integration
@@ -29,7 +38,7 @@ struct Sliding {
   double vc, omega;
 };
 
-class TwoSpheres : public ::testing::TestWithParam<Sliding> {
+class SlidingContact : public ::testing::TestWithParam<Sliding> {
  protected:
   const double kn = 1.5e7, mu0 = 0.7, delta = 0.01, radius = 0.5, dt = 1e-4;
   const double reff = 0.25;    // R*R/(R+R)
@@ -37,18 +46,7 @@ class TwoSpheres : public ::testing::TestWithParam<Sliding> {
   void setup(LammpsRun &lmp, double vc, double omega, const std::string &extra = "")
   {
     lmp.load_plugin();
-    lmp.command(R"(
-      units cgs
-      atom_style sphere
-      atom_modify map array
-      boundary p p p
-      comm_modify vel yes
-      region box block 0 10 0 10 0 10
-      create_box 1 box
-      create_atoms 1 single 5.0 5.0 5.0
-      create_atoms 1 single 5.99 5.0 5.0
-      set atom * diameter 1.0
-      set atom * density 1.0)");
+    setup_two_spheres(lmp);    // diameter 1 cm, overlap delta = 0.01 cm along x
     char vcs[64];
     std::snprintf(vcs, sizeof(vcs), "%.17g", vc);
     lmp.command(strf("pair_style gran/hertz/history/stribeck %g %g 1.5e5 0.0 %g 0 vc %s %s",
@@ -61,7 +59,7 @@ class TwoSpheres : public ::testing::TestWithParam<Sliding> {
   double normal_force() const { return kn * delta * std::sqrt(delta * reff); }
 };
 
-TEST_P(TwoSpheres, SaturatedSpringIsMuOfSlidingSpeedTimesNormalForce)
+TEST_P(SlidingContact, SaturatedSpringIsMuOfSlidingSpeedTimesNormalForce)
 {
   const auto p = GetParam();
   LammpsRun lmp;
@@ -97,9 +95,28 @@ TEST_P(TwoSpheres, SaturatedSpringIsMuOfSlidingSpeedTimesNormalForce)
   const double e = 0.4 * kn * ph * delta * delta + 0.5 * kn * ph * s * s;
   EXPECT_NEAR(pl[0][2] / e, 1.0, 1e-9);
   EXPECT_NEAR(lmp.thermo("evdwl") / e, 1.0, 1e-9);    // compute() tally, as single()
+
+  // the pair virial is that of the one contact: W_ab = del_a * F1_b with del = x1 - x2 =
+  // (-(1 - delta), 0, 0), so only W_xx (normal) and W_xy (friction, mu(v_T)*F_N) are not
+  // zero; compute pressure divides by the volume (nktv2p = 1 in cgs)
+  lmp.command("compute pv all pressure NULL pair");
+  lmp.command("run 0");
+  auto pv = (double *) lammps_extract_compute(lmp.handle, "pv", LMP_STYLE_GLOBAL,
+                                              LMP_TYPE_VECTOR);
+  ASSERT_NE(pv, nullptr);
+  f = lmp.gather3("f");
+  const double vol = 1000.0, delx = -(1.0 - delta);
+  EXPECT_NEAR(pv[0] * vol / (delx * f[0]), 1.0, 1e-12);            // xx
+  EXPECT_NEAR(pv[0] * vol / (-delx * fn), 1.0, 1e-9);
+  EXPECT_EQ(pv[1], 0.0);                                             // yy
+  EXPECT_EQ(pv[2], 0.0);                                             // zz
+  EXPECT_NEAR(pv[3] * vol, delx * f[1], 1e-12 * fn);                // xy
+  EXPECT_NEAR(std::fabs(pv[3] * vol), (1.0 - delta) * mu * fn, 1e-9 * fn);
+  EXPECT_EQ(pv[4], 0.0);                                             // xz
+  EXPECT_EQ(pv[5], 0.0);                                             // yz
 }
 
-INSTANTIATE_TEST_SUITE_P(Speeds, TwoSpheres,
+INSTANTIATE_TEST_SUITE_P(Speeds, SlidingContact,
                          ::testing::Values(Sliding{1.0, 1.0},     // v_T = 0.5 < Vc: mu0
                                            Sliding{1.0, 2.0},     // v_T = Vc: mu0
                                            Sliding{1.0, 8.0},     // v_T = 4 > Vc: mu0/4
@@ -107,7 +124,7 @@ INSTANTIATE_TEST_SUITE_P(Speeds, TwoSpheres,
                                            Sliding{0.0, 2.0},     // Vc = 0: frictionless
                                            Sliding{INF, 8.0}));   // Vc = inf: Coulomb
 
-TEST_F(TwoSpheres, SpringGrowsElasticallyBeforeSaturation)
+TEST_F(SlidingContact, SpringGrowsElasticallyBeforeSaturation)
 {
   LammpsRun lmp;
   setup(lmp, 1.0, 1.0);
@@ -117,7 +134,7 @@ TEST_F(TwoSpheres, SpringGrowsElasticallyBeforeSaturation)
   EXPECT_NEAR(std::fabs(f[1]) / ft, 1.0, 1e-9);
 }
 
-TEST_F(TwoSpheres, ExtractAndSettings)
+TEST_F(SlidingContact, ExtractAndSettings)
 {
   LammpsRun lmp;
   setup(lmp, 0.06, 1.0, "limit_damping");
@@ -128,9 +145,16 @@ TEST_F(TwoSpheres, ExtractAndSettings)
   EXPECT_EQ(*(double *) pair->extract("mu0", dim), mu0);
   EXPECT_EQ(*(int *) pair->extract("limit_damping", dim), 1);
   EXPECT_EQ(pair->extract("nonsense", dim), nullptr);
-  lmp.command("pair_style gran/hertz/history/stribeck 1.5e7 NULL 1.5e5 NULL 0.5 0 vc inf");
+  // a new pair_style command starts from the defaults: vc inf, no limit_damping
+  lmp.command("pair_style gran/hertz/history/stribeck 1.5e7 NULL 1.5e5 NULL 0.5 0");
+  pair = ((LAMMPS_NS::LAMMPS *) lmp.handle)->force->pair;
   EXPECT_TRUE(std::isinf(*(double *) pair->extract("vc", dim)));
   EXPECT_EQ(*(int *) pair->extract("limit_damping", dim), 0);
+  lmp.command("pair_style gran/hertz/history/stribeck 1.5e7 NULL 1.5e5 NULL 0.5 0 "
+              "limit_damping vc 0.3");
+  pair = ((LAMMPS_NS::LAMMPS *) lmp.handle)->force->pair;
+  EXPECT_EQ(*(double *) pair->extract("vc", dim), 0.3);
+  EXPECT_EQ(*(int *) pair->extract("limit_damping", dim), 1);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -139,6 +163,7 @@ TEST_F(TwoSpheres, ExtractAndSettings)
 struct RunResult {
   std::vector<std::string> thermo;
   std::vector<double> x, v, f, omega, torque;
+  double virial[6];    // the pair style's global virial on the last step, summed over ranks
 };
 
 static RunResult run_packing(const std::string &tag, const std::string &model, const std::string &vc,
@@ -155,6 +180,9 @@ static RunResult run_packing(const std::string &tag, const std::string &model, c
     res.f = lmp.gather3("f");
     res.omega = lmp.gather3("omega");
     res.torque = lmp.gather3("torque");
+    // the last step of a run is a thermo step: the pair style tallied its virial there
+    auto pair = ((LAMMPS_NS::LAMMPS *) lmp.handle)->force->pair;
+    MPI_Allreduce(pair->virial, res.virial, 6, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   }
   res.thermo = thermo_lines(log);
   return res;
@@ -172,6 +200,7 @@ static void expect_identical(const RunResult &a, const RunResult &b)
   EXPECT_EQ(nx, 0u) << "positions/velocities differ";
   EXPECT_EQ(nf, 0u) << "forces differ";
   EXPECT_EQ(nt, 0u) << "torques differ";
+  for (int k = 0; k < 6; k++) EXPECT_EQ(a.virial[k], b.virial[k]) << "virial component " << k;
 }
 
 static double max_force_difference(const RunResult &a, const RunResult &b)
@@ -202,6 +231,9 @@ TEST_P(Packing, InfiniteVcReproducesStockDigitForDigit)
   double fmax = 0.0;
   for (double fi : stock.f) fmax = std::max(fmax, std::fabs(fi));
   EXPECT_GT(fmax, 100.0);
+  // compressed along z and sheared in x: W_zz and W_xz carry the contact forces
+  EXPECT_GT(std::fabs(stock.virial[2]), 0.0);
+  EXPECT_GT(std::fabs(stock.virial[4]), 1e-3 * std::fabs(stock.virial[2]));
 }
 
 TEST_P(Packing, FiniteVcDiffersFromStock)
@@ -212,6 +244,7 @@ TEST_P(Packing, FiniteVcDiffersFromStock)
   double fmax = 0.0;
   for (double fi : stock.f) fmax = std::max(fmax, std::fabs(fi));
   EXPECT_GT(max_force_difference(stock, sh), 1e-3 * fmax);
+  EXPECT_NE(stock.virial[4], sh.virial[4]);
 }
 
 INSTANTIATE_TEST_SUITE_P(Newton, Packing, ::testing::Values("on", "off"));
@@ -255,8 +288,28 @@ TEST(Plugin, RefusesAnotherLammpsVersion)
   EXPECT_EQ(lammps_has_style(lmp.handle, "pair", "gran/hertz/history/stribeck"), before);
 }
 
+// plugin load of a file that is missing, not a shared library, or a shared library without
+// lammpsplugin_init() only prints a line and goes on: load_plugin() must notice, and LAMMPS
+// must have said why
+
+static void expect_failed_load(const std::string &path, const std::string &said)
+{
+  const std::string log = scratch("failed_load.log");
+  {
+    LammpsRun lmp(log);
+    EXPECT_THROW(lmp.load_plugin(path), LammpsError) << path;
+  }
+  if (said.empty()) return;
+  std::ifstream in(log);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (lmp_is_rank0()) EXPECT_NE(text.find(said + path), std::string::npos) << text;
+}
+
 TEST(Plugin, LoadFailureIsDetected)
 {
-  LammpsRun lmp;
-  EXPECT_THROW(lmp.load_plugin("/nonexistent/granularstribeckplugin.so"), LammpsError);
+  expect_failed_load("/nonexistent/granularstribeckplugin.so", "");
+  // an existing text file: the dlopen() fails
+  expect_failed_load(DECK, "Open of file ");
+  // an existing shared library that is not a plugin: LAMMPS' own library
+  expect_failed_load(GS_NOT_A_PLUGIN, "Plugin symbol lookup failure in file ");
 }

@@ -10,6 +10,8 @@ m = rho*V_mean, time = step*dt, strain = U*time/Z0, the window ends at strain_tr
 strain_sample); the summary line of LOG equals the time averages of the window samples of
 the series (strain >= strain_transient); and the wall stresses are those of a compressed,
 sheared packing (szz > 0 on both walls, <sxz> > 0, the two walls' <szz> within 10 %).
+The files are read with the analysis package's readers (PYTHONPATH=analysis, as ctest
+sets it), which also check the fix ave/time header and every line.
 """
 
 import math
@@ -17,6 +19,8 @@ import re
 import sys
 
 import numpy as np
+
+from stribeck_analysis.readers import read_fix_ave_time, read_params
 
 V_MEAN = math.pi / 6 * (0.9**3 + 1.1**3) / 2      # d_w = 1 cm
 
@@ -52,19 +56,12 @@ def close(a, b, rel, what):
 
 def check(doc, prefix, log):
     keys, cols = contract(doc)
-    p = {}
-    for ln in open(prefix + ".params"):
-        ln = ln.split("#", 1)[0].strip()
-        if ln:
-            k, v = (s.strip() for s in ln.split("=", 1))
-            if k in p:
-                fail(f"{prefix}.params: key {k} twice")
-            p[k] = v
+    p = read_params(prefix + ".params")    # keys in file order, a repeated key is an error
     if list(p) != keys:
         fail(f"{prefix}.params keys {list(p)} != contract {keys}")
     if p["model"] not in ("CH", "SH") or p["scene"] not in ("paper", "quick"):
         fail(f"model {p['model']} / scene {p['scene']}")
-    if p["model"] == "CH" and p["Vc"] != "inf":
+    if p["model"] == "CH" and p["Vc"] != math.inf:
         fail("CH run with Vc != inf")
     f = {k: float(v) for k, v in p.items() if k not in ("model", "scene")}
     close(f["phi"] * f["Lx"] * f["Ly"] * f["Z0"], f["N"] * V_MEAN * f["d"]**3, 1e-12,
@@ -72,13 +69,10 @@ def check(doc, prefix, log):
     close(f["gammadot"], f["U"] / f["Z0"], 1e-12, "gammadot vs U/Z0")
     close(f["m"], f["rho"] * V_MEAN * f["d"]**3, 1e-12, "m vs rho*V_mean")
 
-    lines = open(prefix + ".series").read().splitlines()
-    if not lines[0].startswith("# Time-averaged data for fix "):
-        fail(f"{prefix}.series: first line {lines[0]!r}")
-    if lines[1][1:].split() != cols:
-        fail(f"{prefix}.series columns {lines[1][1:].split()} != contract {cols}")
-    s = np.loadtxt(prefix + ".series")
-    c = {name: s[:, i] for i, name in enumerate(cols)}
+    c = read_fix_ave_time(prefix + ".series")    # header checked, columns in file order
+    if list(c) != cols:
+        fail(f"{prefix}.series columns {list(c)} != contract {cols}")
+    s = np.column_stack([c[name] for name in cols])
     for i in range(len(s)):
         close(c["v_time"][i], c["TimeStep"][i] * f["dt"], 1e-12, f"time of sample {i}")
         close(c["v_strain"][i], f["U"] * c["v_time"][i] / f["Z0"], 1e-12,

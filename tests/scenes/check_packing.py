@@ -12,7 +12,8 @@ WHAT is one of
            (PREFIX.log, from the largest normal force: the deck's timestep rule uses it)
   atoms    N grains (half 0.9, half 1.1 d_w), L*L grains per wall, all grains between
            the walls and inside the box: none lost
-Prints the measured numbers; exit status 1 on a failed check.
+Prints the measured numbers; exit status 1 on a failed check.  Needs the analysis package
+(its data file reader) on the path: PYTHONPATH=analysis, as ctest sets it.
 """
 
 import math
@@ -21,31 +22,10 @@ import sys
 
 import numpy as np
 
+from stribeck_analysis.readers import read_data
+
 MAX_OVERLAP = 0.03      # d_w; measured 0.0233 for the quick scene at phi = 0.63, seed 1
 D_W = 1.0
-
-
-def read_data(path):
-    """Box and Atoms (sphere style: id type diameter density x y z ix iy iz) of a data file."""
-    box, atoms = {}, []
-    with open(path) as f:
-        lines = f.read().splitlines()
-    for ln in lines[:20]:
-        m = re.match(r"\s*(\S+)\s+(\S+)\s+([xyz])lo\s+[xyz]hi", ln)
-        if m:
-            box[m.group(3)] = (float(m.group(1)), float(m.group(2)))
-        m = re.match(r"\s*(\d+)\s+atoms\s*$", ln)
-        if m:
-            natoms = int(m.group(1))
-    start = next(i for i, ln in enumerate(lines) if ln.startswith("Atoms"))
-    for ln in lines[start + 2:]:
-        if not ln.strip():
-            break
-        atoms.append([float(x) for x in ln.split()[:7]])
-    a = np.array(atoms)
-    if len(a) != natoms:
-        raise SystemExit(f"FAIL: header says {natoms} atoms, Atoms section has {len(a)}")
-    return box, a
 
 
 def fail(msg):
@@ -142,7 +122,10 @@ def check_atoms(box, a, n, L):
 
 def main():
     what, prefix, phi = sys.argv[1], sys.argv[2], float(sys.argv[3])
-    box, a = read_data(prefix + ".data")
+    data = read_data(prefix + ".data")
+    if data.style != "sphere":
+        fail(f"{prefix}.data: atom style {data.style!r}, expected sphere")
+    box, a = data.box, data.atoms
     if what == "phi":
         check_phi(box, a, phi)
     elif what == "overlap":

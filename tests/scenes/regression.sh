@@ -38,8 +38,9 @@ else echo "FAIL: summaries differ:"; echo "  $sa"; echo "  $sb"; status=1; fi
 /usr/bin/python3 - $a $b <<'EOF' || status=1
 import sys
 import numpy as np
+from stribeck_analysis.readers import read_params
 a, b = sys.argv[1:]
-mu0 = float([l.split("=")[1] for l in open(a + ".params") if l.startswith("mu0")][0])
+mu0 = float(read_params(a + ".params")["mu0"])
 rows = [l.split() for l in open(a + ".contacts") if l[0].isdigit() or l[0] in "-."]
 f = np.array([r for r in rows if len(r) == 2], float)
 f = f[np.abs(f[:, 0]) > 0]
