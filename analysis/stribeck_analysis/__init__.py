@@ -6,10 +6,12 @@ particles with speed-dependent friction": per-run time averages, the critical vo
 fraction phi_c, the stress collapse, mu_eff(I), quake detection and state diagrams.
 
 The science is in pure functions (``summary``, ``phic``, ``collapse``, ``rheology``,
-``quake``); ``io`` reads files, ``plots`` draws every figure, ``cli`` is the command line.
+``quake``); ``readers`` reads files, ``plots`` draws every figure, ``cli`` is the command line.
 """
 
-from .io import FormatError, Run, load_run, read_fix_ave_time, read_log, read_params
+from .readers import (FormatError, Run, load_run, read_data, read_fix_ave_time, read_log,
+                      read_params)
 
-__all__ = ["FormatError", "Run", "load_run", "read_fix_ave_time", "read_log", "read_params"]
+__all__ = ["FormatError", "Run", "load_run", "read_data", "read_fix_ave_time", "read_log",
+           "read_params"]
 __version__ = "0.1.0"

@@ -1,4 +1,5 @@
-"""Command line: ``python3 -m stribeck_analysis COMMAND RUNS... [options]``.
+"""Command line: ``stribeck-analysis COMMAND RUNS... [options]`` (the console script of
+the installed package) or ``python3 -m stribeck_analysis COMMAND RUNS... [options]``.
 
 RUNS are run prefixes (``PREFIX`` of ``PREFIX.params`` + ``PREFIX.series``) or the paths of
 their ``.params`` files. Results are printed to stdout as tab-separated tables whose first
@@ -8,19 +9,17 @@ line starts with ``#`` and names the columns; progress and warnings go to stderr
 import argparse
 import math
 import sys
-from collections import defaultdict
 
 import numpy as np
 
 from . import quake as qk
 from .collapse import collapse
-from .io import FormatError, load_run
-from .phic import PhiCError, find_phic, phic_samples_needed, xi_table
+from .curves import CURVE_KEYS, curves
+from .phic import PhiCError, phic_samples_needed
+from .readers import FormatError, load_run
 from .rheology import mu_of_I, plateau
+from .statediagram import phic_points, state_grid
 from .summary import summarize
-
-#: parameters that define one xi_Z(phi) curve (everything but phi, Z0, seed, rates)
-CURVE_KEYS = ("model", "mu0", "Vc", "Kn", "gamman", "U")
 
 
 def _fmt(v):
@@ -68,23 +67,6 @@ def cmd_summary(a, runs):
     _table(hdr, rows)
 
 
-def _curves(summaries):
-    groups = defaultdict(list)
-    for s in summaries:
-        groups[tuple(s.params[k] for k in CURVE_KEYS)].append(s)
-    out = []
-    for key, ss in sorted(groups.items(), key=lambda kv: tuple(map(str, kv[0]))):
-        phi = [s["phi"] for s in ss for _ in s.xi_Z_pieces]
-        xi = [x for s in ss for x in s.xi_Z_pieces]
-        tab = xi_table(phi, xi)
-        try:
-            res, why = find_phic(tab), "ok"
-        except PhiCError as e:
-            res, why = None, f"{type(e).__name__}: {e}"
-        out.append((dict(zip(CURVE_KEYS, key)), ss[0].lambda_sh, tab, res, why))
-    return out
-
-
 def _curve_title(k):
     mat = f"µ0 = {k['mu0']:g}" if k["model"] == "CH" else f"Vc = {k['Vc']:g} cm/s"
     return f"{k['model']}, {mat}, U = {k['U']:g} cm/s"
@@ -92,12 +74,12 @@ def _curve_title(k):
 
 def cmd_phic(a, runs):
     from . import plots
-    curves = _curves([summarize(r, a.pieces) for r in runs])
+    cs = curves([summarize(r, a.pieces) for r in runs])
     hdr = list(CURVE_KEYS) + "lambda_SH n_phi phi_c err err_stat err_spacing significance " \
                              "samples_needed status".split()
     rows = []
-    for key, lam, tab, res, why in curves:
-        need = "-"
+    for c in cs:
+        res, need = c.phic, "-"
         if res is not None and a.target:
             try:
                 need = phic_samples_needed(res, a.target)
@@ -105,18 +87,20 @@ def cmd_phic(a, runs):
                 print(f"warning: {e}", file=sys.stderr)
         vals = ((res.value, res.err, res.err_stat, res.err_spacing, res.significance)
                 if res else ("-",) * 5)
-        rows.append(tuple(key.values()) + (lam, len(tab.phi)) + vals + (need, why))
+        rows.append(tuple(c.key.values()) + (c.lambda_sh, len(c.table.phi)) + vals
+                    + (need, c.why))
     _table(hdr, rows)
     if a.verbose:
-        for key, _, tab, _, _ in curves:
-            print(f"# xi_Z table for {key}")
+        for c in cs:
+            tab = c.table
+            print(f"# xi_Z table for {c.key}")
             _table("phi xi_Z_mean xi_Z_se n".split(), zip(tab.phi, tab.mean, tab.se, tab.n))
     if a.output:
-        groups = [(_curve_title(k), k["model"], tab, res) for k, _, tab, res, _ in curves]
+        groups = [(_curve_title(c.key), c.key["model"], c.table, c.phic) for c in cs]
         plots.plot_xi_phic(groups, a.output)
     if a.trend:
-        trend = [dict(model=k["model"], mu0=k["mu0"], lambda_sh=lam, U=k["U"],
-                      phic=res.value, err=res.err) for k, lam, _, res, _ in curves if res]
+        trend = [dict(model=c.key["model"], mu0=c.key["mu0"], lambda_sh=c.lambda_sh,
+                      U=c.key["U"], phic=c.phic.value, err=c.phic.err) for c in cs if c.phic]
         plots.plot_phic_trend(trend, a.trend)
 
 
@@ -183,15 +167,10 @@ def cmd_statediagram(a, runs):
     panels, rows = [], []
     for u in sorted({s["U"] for s in ss}):
         idx = [i for i, s in enumerate(ss) if s["U"] == u]
-        g = plots.state_grid([phis[i] for i in idx], [ss[i].slip for i in idx],
-                             [ss[i].I.value for i in idx], [quaking[i] for i in idx],
-                             a.bins, prange)
-        pts = []
-        for key, _, _, res, _ in _curves([ss[i] for i in idx]):
-            if res is not None:
-                pts.append((math.log10(np.mean([ss[i].slip for i in idx
-                                                if ss[i]["Vc"] == key["Vc"]])), res.value))
-        pts.sort()
+        g = state_grid([phis[i] for i in idx], [ss[i].slip for i in idx],
+                       [ss[i].I.value for i in idx], [quaking[i] for i in idx],
+                       a.bins, prange)
+        pts = phic_points([ss[i] for i in idx])
         panels.append((u, g, pts))
         for i, j in zip(*np.nonzero(g.count)):
             rows.append((u, g.phi_edges[i], g.phi_edges[i + 1], g.x[j], g.count[i, j],
@@ -230,7 +209,7 @@ COMMANDS = {
 def build_parser():
     """The argparse parser of all commands."""
     ap = argparse.ArgumentParser(
-        prog="python3 -m stribeck_analysis",
+        prog="stribeck-analysis",
         description="Analysis of GRANULAR-STRIBECK shear runs (see doc/analysis.md).")
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name, (_, help_) in COMMANDS.items():

@@ -59,8 +59,9 @@ def fit_power_law(x, y, y_se=None):
         Positive data.
     y_se : array_like, optional
         Standard errors of ``y``; weights ``1/(y_se/(y ln 10))**2``, ignored unless all
-        are positive and finite. Relative weights only: the covariance is scaled by the
-        reduced chi^2 of the residuals.
+        are positive and finite. Relative weights only: the covariance
+        (:func:`numpy.polyfit` with ``cov=True``) is scaled by the reduced chi^2 of the
+        residuals.
 
     Returns
     -------
@@ -77,20 +78,17 @@ def fit_power_law(x, y, y_se=None):
     if np.any(x <= 0) or np.any(y <= 0):
         raise ValueError("power-law fit needs positive x and y")
     lx, ly = np.log10(x), np.log10(y)
-    w = np.ones_like(lx)
+    if np.ptp(lx) == 0:
+        raise ValueError("power-law fit needs at least two distinct x")
+    w = np.ones_like(lx)                 # np.polyfit weights: 1/sigma of log10 y
     if y_se is not None:
         sl = np.asarray(y_se, float) / (y * math.log(10))
         if np.all(np.isfinite(sl) & (sl > 0)):   # else: unweighted
-            w = 1.0 / sl ** 2
-    xm = np.sum(w * lx) / np.sum(w)
-    ym = np.sum(w * ly) / np.sum(w)
-    sxx = np.sum(w * (lx - xm) ** 2)
-    if sxx == 0:
-        raise ValueError("power-law fit needs at least two distinct x")
-    slope = np.sum(w * (lx - xm) * (ly - ym)) / sxx
-    res = ly - (ym + slope * (lx - xm))
-    chi2 = np.sum(w * res ** 2) / (len(x) - 2)
-    return PowerLaw(float(slope), float(math.sqrt(chi2 / sxx)), float(ym - slope * xm),
+            w = 1.0 / sl
+    # the covariance scaled by chi^2/(n-2) of the weighted residuals
+    (slope, intercept), cov = np.polyfit(lx, ly, 1, w=w, cov=True)
+    res = ly - (intercept + slope * lx)
+    return PowerLaw(float(slope), float(math.sqrt(cov[0, 0])), float(intercept),
                     float(np.sqrt(np.mean(res ** 2))), len(x))
 
 

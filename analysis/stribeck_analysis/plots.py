@@ -1,11 +1,13 @@
 """Every figure of the analysis, in one shared style (matplotlib, Agg backend, PNG).
 
-CH runs are drawn with filled symbols, SH runs with open ones, as in the paper.
+CH runs are drawn with filled symbols, SH runs with open ones, as in the paper. Every
+``plot_*`` function writes its figure to ``path`` and returns the path; with
+``path=None`` it returns the :class:`matplotlib.figure.Figure` instead, unsaved (for
+tests, or for a caller that adds to it).
 """
 
 import math
 import os
-from dataclasses import dataclass
 
 import matplotlib
 
@@ -41,6 +43,8 @@ def _figure(ncols=1, nrows=1, **kw):
 
 def _save(fig, path):
     fig.tight_layout()
+    if path is None:
+        return fig
     fig.savefig(path)
     plt.close(fig)
     return path
@@ -51,7 +55,7 @@ def _marker(model, fmt="o"):
     return dict(marker=fmt, color=c, mec=c, mfc=c if model == "CH" else "none", ls="none")
 
 
-def plot_xi_phic(groups, path):
+def plot_xi_phic(groups, path=None):
     """xi_Z(phi) with phi_c marked (the paper's Fig. 1), one panel per group.
 
     Parameters
@@ -77,7 +81,7 @@ def plot_xi_phic(groups, path):
     return _save(fig, path)
 
 
-def plot_phic_trend(rows, path):
+def plot_phic_trend(rows, path=None):
     """phi_c vs mu0 (CH) and vs lambda_SH (SH), the paper's Fig. 2.
 
     Parameters
@@ -103,7 +107,7 @@ def plot_phic_trend(rows, path):
     return _save(fig, path)
 
 
-def plot_collapse(col, models, path, title=""):
+def plot_collapse(col, models, path=None, title=""):
     """Rescaled sigma* vs gammadot* (the paper's Figs. 4-5).
 
     Parameters
@@ -133,7 +137,7 @@ def plot_collapse(col, models, path, title=""):
     return _save(fig, path)
 
 
-def plot_mu_I(I, mu, mu_se, models, plat, path, title=""):
+def plot_mu_I(I, mu, mu_se, models, plat, path=None, title=""):
     """mu_eff(I) with the low-I plateau (the paper's Fig. 6)."""
     fig, (ax,) = _figure()
     models = np.asarray(models)
@@ -149,12 +153,12 @@ def plot_mu_I(I, mu, mu_se, models, plat, path, title=""):
     return _save(fig, path)
 
 
-def plot_timeseries(runs, quakes, path):
+def plot_timeseries(runs, quakes, path=None):
     """sigma_xz and sigma_zz vs strain of runs side by side (the paper's Fig. 7 b-c).
 
     Parameters
     ----------
-    runs : list of stribeck_analysis.io.Run
+    runs : list of stribeck_analysis.readers.Run
     quakes : list of QuakeResult or None
         Detected events per run (marked on sigma_zz).
     path : str
@@ -177,7 +181,7 @@ def plot_timeseries(runs, quakes, path):
     return _save(fig, path)
 
 
-def plot_drop_sizes(results, labels, path):
+def plot_drop_sizes(results, labels, path=None):
     """Distribution (CCDF) of relative drop sizes of several runs."""
     from .quake import ccdf
     fig, (ax,) = _figure()
@@ -195,79 +199,14 @@ def plot_drop_sizes(results, labels, path):
     return _save(fig, path)
 
 
-@dataclass
-class StateGrid:
-    """Cells of a state diagram for one driving speed.
-
-    Attributes
-    ----------
-    phi_edges : numpy.ndarray
-        ``n_bins + 1`` bin edges in phi.
-    x : numpy.ndarray
-        Column centres, log10 slipperiness.
-    log_I : numpy.ndarray
-        ``(n_bins, len(x))`` mean log10 I per cell, nan where empty.
-    quaking : numpy.ndarray
-        Boolean, at least half the runs of the cell quake.
-    count : numpy.ndarray
-        Runs per cell.
-    """
-
-    phi_edges: np.ndarray
-    x: np.ndarray
-    log_I: np.ndarray
-    quaking: np.ndarray
-    count: np.ndarray
-
-
-def state_grid(phi, slip, I, quaking, n_bins=5, phi_range=None, col_gap=0.3):
-    """Bin runs of one driving speed into phi bins x log10-slipperiness columns.
-
-    Parameters
-    ----------
-    phi, slip, I : array_like
-        Per run (slipperiness > 0: SH runs only).
-    quaking : array_like of bool
-        Verdict per run.
-    n_bins : int
-        Equal-width phi bins between ``phi_range`` (default: min and max phi).
-    phi_range : tuple, optional
-    col_gap : float
-        Sorted log10 slipperiness values further apart than this (decades) start a new
-        column; within a column phi-dependent shear rates differ by < 0.1 decade.
-
-    Returns
-    -------
-    StateGrid
-    """
-    phi, I = np.asarray(phi, float), np.asarray(I, float)
-    x, q = np.log10(np.asarray(slip, float)), np.asarray(quaking, bool)
-    lo, hi = phi_range or (phi.min(), phi.max())
-    edges = np.linspace(lo, hi + 1e-12 * max(1.0, abs(hi)), n_bins + 1)
-    order = np.argsort(x)
-    col = np.empty(len(x), int)
-    col[order] = np.concatenate([[0], np.cumsum(np.diff(x[order]) > col_gap)])
-    ncol = col.max() + 1 if len(x) else 0
-    row = np.clip(np.searchsorted(edges, phi, side="right") - 1, 0, n_bins - 1)
-    count = np.zeros((n_bins, ncol), int)
-    sum_i, n_q = np.zeros((n_bins, ncol)), np.zeros((n_bins, ncol))
-    np.add.at(count, (row, col), 1)
-    np.add.at(sum_i, (row, col), np.log10(I))
-    np.add.at(n_q, (row, col), q)
-    with np.errstate(invalid="ignore"):
-        log_i = np.where(count > 0, sum_i / np.maximum(count, 1), np.nan)
-    centres = np.array([x[col == c].mean() for c in range(ncol)])
-    return StateGrid(edges, centres, log_i, (count > 0) & (2 * n_q >= count), count)
-
-
-def plot_state_diagram(panels, path):
+def plot_state_diagram(panels, path=None):
     """State diagrams (the paper's Fig. 8), one panel per driving speed.
 
     Parameters
     ----------
     panels : list of tuple
-        ``(U, StateGrid, phic_points)`` with ``phic_points`` a list of
-        ``(log10 slipperiness, phi_c)`` drawn as closed circles.
+        ``(U, StateGrid, phic_points)`` (see :mod:`stribeck_analysis.statediagram`) with
+        ``phic_points`` a list of ``(log10 slipperiness, phi_c)`` drawn as closed circles.
     path : str
     """
     fig, axes = _figure(len(panels))

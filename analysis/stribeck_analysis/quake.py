@@ -28,6 +28,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.stats import median_abs_deviation
 
 C_STEP = 3.0
 K_NOISE = 10.0
@@ -37,9 +38,9 @@ MIN_EVENTS = 3
 
 
 def step_noise(y):
-    """Robust standard deviation of the first differences, ``1.4826*MAD(diff(y))``."""
-    d = np.diff(np.asarray(y, float))
-    return float(1.4826 * np.median(np.abs(d - np.median(d))))
+    """Robust standard deviation of the first differences, ``1.4826*MAD(diff(y))``
+    (:func:`scipy.stats.median_abs_deviation` with ``scale="normal"``)."""
+    return float(median_abs_deviation(np.diff(np.asarray(y, float)), scale="normal"))
 
 
 @dataclass

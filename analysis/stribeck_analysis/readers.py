@@ -5,7 +5,9 @@ The file formats are fixed by ``doc/output-format.md``:
 * ``PREFIX.params``: ``key = value`` lines written by LAMMPS ``print ... file``;
 * ``PREFIX.series``: a ``fix ave/time`` file (two ``#`` header lines, then one line of
   numbers per sample);
-* LAMMPS log files: thermo blocks found as in LAMMPS' ``python/lammps/formats.py``.
+* LAMMPS log files: thermo blocks found as in LAMMPS' ``python/lammps/formats.py``;
+* LAMMPS data files (``write_data``): the box and the Atoms section (the packings of
+  ``examples/prepare/in.prepare``).
 
 Every reader raises :class:`FormatError` (a ``ValueError``) naming the file and the line
 when the input is empty, truncated or not what it claims to be. A run's parameters come
@@ -232,6 +234,84 @@ def read_log(path):
 def _columns(keys, rows):
     data = np.array(rows, dtype=float).reshape(len(rows), len(keys))
     return {k: data[:, i] for i, k in enumerate(keys)}
+
+
+_BOX_RE = re.compile(r"^\s*(\S+)\s+(\S+)\s+([xyz])lo\s+[xyz]hi\b")
+_COUNT_RE = re.compile(r"^\s*(\d+)\s+atoms\s*$")
+
+
+@dataclass
+class DataFile:
+    """The box and the atoms of a LAMMPS data file.
+
+    Attributes
+    ----------
+    box : dict of str to tuple
+        ``{"x": (xlo, xhi), "y": ..., "z": ...}``.
+    style : str
+        The atom style named in the ``Atoms # style`` line, "" if none.
+    atoms : numpy.ndarray
+        One row per atom, the columns of the Atoms section in file order (for ``sphere``:
+        id type diameter density x y z, then the image flags if written).
+    """
+
+    box: dict
+    style: str
+    atoms: np.ndarray
+
+
+def read_data(path):
+    """Read the header box and the Atoms section of a LAMMPS data file.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+
+    Returns
+    -------
+    DataFile
+
+    Raises
+    ------
+    FormatError
+        If the header lacks the atom count or a box line, there is no Atoms section, a line
+        of it is not numeric or has another number of fields, or the section holds another
+        number of atoms than the header says.
+    """
+    with open(path, encoding="utf-8", errors="replace") as f:
+        lines = f.read().splitlines()
+    box, natoms, start = {}, None, None
+    for i, ln in enumerate(lines[1:], 2):
+        text = ln.split("#", 1)[0]
+        if text.strip() == "Atoms":
+            start = i
+            break
+        m = _BOX_RE.match(text)
+        if m:
+            box[m.group(3)] = (float(m.group(1)), float(m.group(2)))
+        m = _COUNT_RE.match(text)
+        if m:
+            natoms = int(m.group(1))
+    if natoms is None or set(box) != {"x", "y", "z"}:
+        raise FormatError(path, None, "no 'N atoms' line or box lines in the header: not a "
+                                      "LAMMPS data file?")
+    if start is None:
+        raise FormatError(path, None, "no Atoms section")
+    style = lines[start - 1].split("#", 1)[1].strip() if "#" in lines[start - 1] else ""
+    rows, width = [], None
+    for lineno in range(start + 2, len(lines) + 1):
+        text = lines[lineno - 1].split("#", 1)[0]
+        if not text.strip():
+            break
+        values = _numeric(text.split())
+        if values is None or (width is not None and len(values) != width):
+            raise FormatError(path, lineno, f"bad Atoms line {lines[lineno - 1].strip()!r}")
+        width = len(values)
+        rows.append(values)
+    if len(rows) != natoms:
+        raise FormatError(path, None, f"header says {natoms} atoms, Atoms section has "
+                                      f"{len(rows)}")
+    return DataFile(box, style, np.array(rows, float))
 
 
 @dataclass

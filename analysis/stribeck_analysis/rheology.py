@@ -4,6 +4,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.stats import sem
 
 
 @dataclass
@@ -67,11 +68,11 @@ def plateau(I, mu, mu_se=None, I_max=None):
     se = None if mu_se is None else np.asarray(mu_se, float)[m]
     if se is None or not np.all(np.isfinite(se) & (se > 0)):
         n = len(x)
-        err = float(np.std(x, ddof=1) / math.sqrt(n)) if n > 1 else math.nan
+        err = float(sem(x)) if n > 1 else math.nan
         return Plateau(float(x.mean()), err, n, float(I_max), math.nan)
     w = 1.0 / se ** 2
-    value = float(np.sum(w * x) / np.sum(w))
-    err = 1.0 / math.sqrt(np.sum(w))
+    value, wsum = np.average(x, weights=w, returned=True)
+    value, err = float(value), 1.0 / math.sqrt(wsum)
     chi2 = float(np.sum(w * (x - value) ** 2) / (len(x) - 1)) if len(x) > 1 else math.nan
     if chi2 > 1:
         err *= math.sqrt(chi2)

@@ -15,6 +15,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.stats import sem
 
 #: fewest blocks a level may have to be used (the error on the error is then 25 %)
 MIN_BLOCKS = 8
@@ -30,9 +31,10 @@ class Estimate:
 
 
 def naive_se(x):
-    """Standard error of the mean assuming independent samples, ``std(x, ddof=1)/sqrt(n)``."""
+    """Standard error of the mean assuming independent samples, ``std(x, ddof=1)/sqrt(n)``
+    (:func:`scipy.stats.sem`); nan for fewer than 2 samples."""
     x = np.asarray(x, float)
-    return float(np.std(x, ddof=1) / math.sqrt(len(x))) if len(x) > 1 else math.nan
+    return float(sem(x)) if len(x) > 1 else math.nan
 
 
 def blocking_levels(x, min_blocks=MIN_BLOCKS):
@@ -168,7 +170,7 @@ def summarize(run, n_pieces=2):
 
     Parameters
     ----------
-    run : stribeck_analysis.io.Run
+    run : stribeck_analysis.readers.Run
         The run.
     n_pieces : int
         Number of consecutive pieces the window is cut into for ``xi_Z_pieces``.

@@ -8,12 +8,25 @@ committed fixtures in ``fixtures/``::
 
 import math
 import os
+import struct
 
 import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+#: the committed fixtures
+FIXTURES = os.path.join(HERE, "fixtures")
 
 V_MEAN = 0.5393          # cm^3, mean grain volume for d_w = 1 cm (SCENE.md)
 COLUMNS = ("v_time v_strain v_Z v_Zspread v_rattlers v_sxz_bot v_szz_bot v_sxz_top "
            "v_szz_top v_eel v_ke").split()
+
+
+def png_size(path):
+    """(width, height) in pixels of a PNG file."""
+    with open(path, "rb") as f:
+        head = f.read(24)
+    assert head[:8] == b"\x89PNG\r\n\x1a\n"
+    return struct.unpack(">II", head[16:24])
 
 
 def make_params(**over):
@@ -94,7 +107,7 @@ def sawtooth(n, n_drops, low, high, phase=0.5):
 
 
 def main():
-    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "fixtures")
+    here = FIXTURES
     os.makedirs(here, exist_ok=True)
     rng = np.random.default_rng(2025)
     # CH run: transient (stress relaxing from 5e4 with one big drop), then steady 5000

@@ -5,9 +5,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import FIXTURES, HERE
-from fixturegen import make_params, sawtooth, series, write_run
-from test_plots import png_size
+from fixturegen import FIXTURES, HERE, make_params, png_size, sawtooth, series, write_run
 
 ANALYSIS = os.path.dirname(HERE)
 

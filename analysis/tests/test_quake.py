@@ -4,9 +4,8 @@ import numpy as np
 import pytest
 from scipy.signal import lfilter
 
-from conftest import FIXTURES
-from fixturegen import sawtooth
-from stribeck_analysis.io import load_run
+from fixturegen import FIXTURES, sawtooth
+from stribeck_analysis.readers import load_run
 from stribeck_analysis.quake import ccdf, detect_quakes, run_quakes, step_noise
 
 

@@ -5,8 +5,8 @@ import shutil
 import numpy as np
 import pytest
 
-from conftest import FIXTURES
-from stribeck_analysis.io import (FormatError, load_run, read_fix_ave_time, read_log,
+from fixturegen import FIXTURES
+from stribeck_analysis.readers import (FormatError, load_run, read_fix_ave_time, read_log,
                                   read_params)
 
 BAD = os.path.join(FIXTURES, "bad")

@@ -9,8 +9,8 @@ import os
 
 import pytest
 
-from conftest import FIXTURES
-from stribeck_analysis.io import load_run, read_log
+from fixturegen import FIXTURES
+from stribeck_analysis.readers import load_run, read_log
 from stribeck_analysis.summary import summarize
 
 PREFIX = os.path.join(FIXTURES, "real", "reg_np1_sh")

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 from scipy.signal import lfilter
 
-from conftest import FIXTURES
-from stribeck_analysis.io import load_run
+from fixturegen import FIXTURES
+from stribeck_analysis.readers import load_run
 from stribeck_analysis.summary import (block_average, blocking_levels, naive_se,
                                        ratio_estimate, summarize)
 
