@@ -27,7 +27,7 @@ test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(NPROC)
 	@grep -h '^SKIP: ' $(BUILD)/Testing/Temporary/LastTest.log 2>/dev/null | sed 's/^/make test: skipped test: /' || true
 	@if [ -d analysis/tests ]; then \
-	  cd analysis && $(PYTHON) -m pytest -q -p no:cacheprovider tests; fi
+	  cd analysis && $(PYTHON) -m pytest -q; fi
 
 demo: build
 	scripts/demo.sh $(BUILD)

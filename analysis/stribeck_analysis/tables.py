@@ -10,7 +10,7 @@ from what is committed, without the runs' series files.
 
 import math
 
-from .io import FormatError
+from .readers import FormatError
 from .summary import phi_inner
 
 #: columns a campaign table must have
