@@ -12,6 +12,18 @@ add_test(NAME dt_granular_np2 COMMAND ${MPIEXEC_PROGRAM} -np 2 $<TARGET_FILE:tes
   --gtest_filter=*Lattice*:*OneGrain*)
 set_tests_properties(dt_granular_np1 dt_granular_np2 PROPERTIES ENVIRONMENT "${MPI_ENV}")
 
+# gs_expect_error(TEST REGEX DECK): lmp on the text DECK must stop with an ERROR matching
+# REGEX and exit status 1 (tests/expect_error.sh)
+set(_dt_err_dir ${CMAKE_CURRENT_BINARY_DIR}/dt_error_decks)
+set(PLUGIN_PATH ${CMAKE_BINARY_DIR}/granularstribeckplugin.so)
+function(gs_expect_error test regex deck)
+  file(WRITE ${_dt_err_dir}/in.${test} "${deck}")
+  add_test(NAME ${test}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "${regex}" ${LMP_EXE} -nocite -log none
+            -in ${_dt_err_dir}/in.${test})
+  set_tests_properties(${test} PROPERTIES ENVIRONMENT "${MPI_ENV}")
+endfunction()
+
 # gs_dt_error_test(NAME REGEX [ATOM_STYLE style] [PAIR "pair_style ..."] LINES "...")
 # a grain on a frozen wall grain; the deck ends with run 0
 
