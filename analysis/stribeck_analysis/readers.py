@@ -50,7 +50,7 @@ class FormatError(ValueError):
         super().__init__(f"{where}: {msg}")
 
 
-def _parse_value(text):
+def parse_value(text):
     """Return ``text`` as int, float (``inf`` allowed) or stripped string."""
     for conv in (int, float):
         try:
@@ -91,7 +91,7 @@ def read_params(path):
                 raise FormatError(path, lineno, f"expected 'key = value', got {line.strip()!r}")
             if key in params:
                 raise FormatError(path, lineno, f"key {key!r} given twice")
-            params[key] = _parse_value(value)
+            params[key] = parse_value(value)
     if not params:
         raise FormatError(path, None, "empty params file (no 'key = value' lines)")
     return params

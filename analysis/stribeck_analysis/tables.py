@@ -10,20 +10,11 @@ from what is committed, without the runs' series files.
 
 import math
 
-from .readers import FormatError
+from .readers import FormatError, parse_value
 from .summary import phi_inner
 
 #: columns a campaign table must have
 REQUIRED = ("run", "model", "phi", "U", "Vc", "mu0", "seed", "xi_Z", "lambda_SH")
-
-
-def _value(text):
-    for conv in (int, float):
-        try:
-            return conv(text)
-        except ValueError:
-            pass
-    return text
 
 
 class TableRun:
@@ -77,7 +68,7 @@ def read_table(path):
         fields = ln.split("\t")
         if len(fields) != len(cols):
             raise FormatError(path, lineno, f"{len(fields)} fields, header has {len(cols)}")
-        row = {c: _value(f) for c, f in zip(cols, fields)}
+        row = {c: parse_value(f) for c, f in zip(cols, fields)}
         for c in ("phi", "xi_Z", "U", "mu0"):
             if not isinstance(row[c], (int, float)) or math.isnan(row[c]):
                 raise FormatError(path, lineno, f"{c} is not a number: {row[c]!r}")
