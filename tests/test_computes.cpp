@@ -109,30 +109,24 @@ class Lattice : public ::testing::TestWithParam<LatticeCase> {
   }
 };
 
-TEST_P(Lattice, CompressedLatticeHasSixContacts)
-{
-  LammpsRun lmp;
-  setup(lmp, 1.0);
-  scale(lmp, 0.99, 0.99, 0.99);
-  lmp.command("compute fl all contact/fluct");
-  lmp.command("run 0");
-  auto v = fluct(lmp, "fl");
-  EXPECT_EQ(v[Z], 6.0);
-  EXPECT_EQ(v[SPREAD], 0.0);
-  EXPECT_EQ(v[RATTLERS], 0.0);
-}
+// compressed (spacing 0.99): 6 contacts each; expanded (1.01): none, all rattlers
 
-TEST_P(Lattice, ExpandedLatticeIsAllRattlers)
+TEST_P(Lattice, CompressedHasSixContactsExpandedNone)
 {
   LammpsRun lmp;
   setup(lmp, 1.0);
-  scale(lmp, 1.01, 1.01, 1.01);
   lmp.command("compute fl all contact/fluct");
-  lmp.command("run 0");
-  auto v = fluct(lmp, "fl");
-  EXPECT_EQ(v[Z], 0.0);
-  EXPECT_EQ(v[SPREAD], 0.0);
-  EXPECT_EQ(v[RATTLERS], 1.0);
+  const struct {
+    double spacing, z, rattlers;
+  } cases[] = {{0.99, 6.0, 0.0}, {1.01, 0.0, 1.0}};
+  for (const auto &c : cases) {
+    scale(lmp, c.spacing, c.spacing, c.spacing);
+    lmp.command("run 0");
+    auto v = fluct(lmp, "fl");
+    EXPECT_EQ(v[Z], c.z) << "spacing " << c.spacing;
+    EXPECT_EQ(v[SPREAD], 0.0);
+    EXPECT_EQ(v[RATTLERS], c.rattlers);
+  }
 }
 
 // spacing 1; layer z = 0.5 of large atoms (d = 1.04), the others small (d = 0.98):

@@ -38,25 +38,28 @@ TEST_P(Errors, StopWithTheMessage)
                                                            << "/, got: " << msg;
 }
 
-// the two spheres of the pair cases overlap along x; those of the compute cases along z,
-// in a box periodic in x and y only
-static TwoSpheres along_x(const char *atom_style = "sphere", bool ghost_velocities = true)
+// the two spheres (0.9 cm apart: overlapping) of the pair cases lie along x, those of the
+// compute cases along z, in a box periodic in x and y only
+static TwoSpheres spheres(char axis, const char *atom_style = "sphere",
+                          const char *boundary = "p p p", bool ghost_velocities = true)
 {
   TwoSpheres s;
   s.distance = 0.9;
+  s.axis = axis;
   s.atom_style = atom_style;
+  s.boundary = boundary;
   s.ghost_velocities = ghost_velocities;
   return s;
 }
 
+static TwoSpheres along_x(const char *atom_style = "sphere", bool ghost_velocities = true)
+{
+  return spheres('x', atom_style, "p p p", ghost_velocities);
+}
+
 static TwoSpheres along_z(const char *atom_style = "sphere", const char *boundary = "p p f")
 {
-  TwoSpheres s;
-  s.distance = 0.9;
-  s.axis = 'z';
-  s.atom_style = atom_style;
-  s.boundary = boundary;
-  return s;
+  return spheres('z', atom_style, boundary);
 }
 
 #define S "pair_style gran/hertz/history/stribeck "

@@ -30,7 +30,8 @@ def _fmt(v):
     return str(v)
 
 
-def _table(header, rows, out=sys.stdout):
+def _table(header, rows, out=None):
+    out = out or sys.stdout
     print("# " + "\t".join(header), file=out)
     for r in rows:
         print("\t".join(_fmt(v) for v in r), file=out)

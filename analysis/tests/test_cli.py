@@ -1,3 +1,5 @@
+import contextlib
+import io
 import math
 import os
 import subprocess
@@ -6,17 +8,37 @@ import numpy as np
 import pytest
 
 from fixturegen import FIXTURES, HERE, make_params, png_size, sawtooth, series, write_run
+from stribeck_analysis.cli import main
 
 ANALYSIS = os.path.dirname(HERE)
 
 
-def cli(*args, cwd=None, check=True):
-    env = dict(os.environ, PYTHONPATH=ANALYSIS)
-    p = subprocess.run(["/usr/bin/python3", "-m", "stribeck_analysis", *map(str, args)],
-                       capture_output=True, text=True, env=env, cwd=cwd)
+def cli(*args, check=True):
+    """``stribeck_analysis.cli.main(args)`` in this process (the command line without the
+    start-up of a new interpreter; test_module_entry_point runs that once)."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            rc = main([str(a) for a in args])
+        except SystemExit as e:          # argparse: --help, usage errors
+            rc = e.code
+    p = subprocess.CompletedProcess(args, rc, out.getvalue(), err.getvalue())
     if check:
         assert p.returncode == 0, p.stderr
     return p
+
+
+def test_module_entry_point():
+    """``python3 -m stribeck_analysis`` runs the same main() and passes its exit status."""
+    env = dict(os.environ, PYTHONPATH=ANALYSIS)
+    p = subprocess.run(["/usr/bin/python3", "-m", "stribeck_analysis", "summary",
+                        os.path.join(FIXTURES, "sh_quake")],
+                       capture_output=True, text=True, env=env, cwd=ANALYSIS)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout == cli("summary", os.path.join(FIXTURES, "sh_quake")).stdout
+    p = subprocess.run(["/usr/bin/python3", "-m", "stribeck_analysis", "summary", "/nonexistent"],
+                       capture_output=True, text=True, env=env)
+    assert p.returncode == 2 and "No such file" in p.stderr
 
 
 def table(stdout, first="# run"):
@@ -57,7 +79,7 @@ def test_timeseries_end_to_end(tmp_path):
 
 
 def test_summary_end_to_end():
-    p = cli("summary", os.path.join(FIXTURES, "sh_quake"), cwd=ANALYSIS)
+    p = cli("summary", os.path.join(FIXTURES, "sh_quake"))
     (row,) = table(p.stdout)
     assert float(row["mu_eff"]) == pytest.approx(0.2, rel=1e-4)
     assert float(row["lambda_SH"]) == pytest.approx(6e-4)

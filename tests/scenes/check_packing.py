@@ -24,7 +24,10 @@ import numpy as np
 
 from stribeck_analysis.readers import read_data
 
-MAX_OVERLAP = 0.03      # d_w; measured 0.0233 for the quick scene at phi = 0.63, seed 1
+# d_w: Hertz theory is one of small overlaps, delta/d of a few percent; the physics check is
+# the bound the deck derives from its largest normal force (measured 0.0233 d_w, bound
+# 0.0249 d_w for the quick scene at phi = 0.63, seed 1)
+MAX_OVERLAP = 0.03
 D_W = 1.0
 
 
