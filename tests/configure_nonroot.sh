@@ -18,6 +18,10 @@ if [ "$(id -u)" -eq 0 ]; then
   command -v runuser > /dev/null || { echo "SKIP: no runuser"; exit 77; }
   chown "$user" "$work/build" "$work/home"
   as_user=(runuser -u "$user" --)
+  if ! "${as_user[@]}" test -r "$src/CMakeLists.txt" -a -r "$lsrc/version.h" -a -x "$work/build"
+  then
+    echo "SKIP: $user cannot read $src or $lsrc"; exit 77
+  fi
 else
   user=$(id -un)
   as_user=()
