@@ -297,9 +297,13 @@ static void expect_failed_load(const std::string &path, const std::string &said)
   const std::string log = scratch("failed_load.log");
   {
     LammpsRun lmp(log);
-    EXPECT_THROW(lmp.load_plugin(path), LammpsError) << path;
+    // since 2026 the styles of a plugin loaded earlier in this process stay known: then
+    // only LAMMPS' message can tell that this load failed
+    if (lammps_has_style(lmp.handle, "pair", "gran/hertz/history/stribeck"))
+      lmp.command("plugin load " + path);
+    else
+      EXPECT_THROW(lmp.load_plugin(path), LammpsError) << path;
   }
-  if (said.empty()) return;
   std::ifstream in(log);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (lmp_is_rank0()) EXPECT_NE(text.find(said + path), std::string::npos) << text;
@@ -307,7 +311,8 @@ static void expect_failed_load(const std::string &path, const std::string &said)
 
 TEST(Plugin, LoadFailureIsDetected)
 {
-  expect_failed_load("/nonexistent/granularstribeckplugin.so", "");
+  LammpsRun lmp;
+  EXPECT_THROW(lmp.load_plugin("/nonexistent/granularstribeckplugin.so"), LammpsError);
   // an existing text file: the dlopen() fails
   expect_failed_load(DECK, "Open of file ");
   // an existing shared library that is not a plugin: LAMMPS' own library
