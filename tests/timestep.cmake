@@ -81,3 +81,33 @@ gs_dt_error_test(check_style "Fix dt/check: compute k is of style ke, not dt/gra
 gs_dt_error_test(check_tenfold
   "Timestep 0.001 s exceeds 1 x the stable limit .* of compute c at step 0 .*: lower the timestep"
   LINES "compute c all dt/granular\nfix k all dt/check 10 c_c\ntimestep 1e-3")
+
+# the extremes of the parameters: short runs of examples/shear/in.shear at the advised dt
+# (tests/extremes.sh) on the quick packing of tests/scenes.cmake (phi 0.63) and on a small
+# packing at phi 0.66 (200 grains, 4 x 4 cm)
+set(_ext_dir ${CMAKE_CURRENT_BINARY_DIR}/scenes)
+file(MAKE_DIRECTORY ${_ext_dir})
+add_test(NAME extremes_prepare_phi066
+  COMMAND ${LMP_EXE} -nocite -screen none -log ext_prepare_phi066.log
+          -in ${EXAMPLES}/prepare/in.prepare -var scene quick -var N 200 -var L 4
+          -var phi 0.66 -var seed 1 -var out ext_phi066 -var dtguard yes -var plugin ${PLUGIN}
+  WORKING_DIRECTORY ${_ext_dir})
+set_tests_properties(extremes_prepare_phi066 PROPERTIES FIXTURES_SETUP extremes_phi066)
+foreach(case vc0 vc6e-6 vcinf mu0 mu10 stiff U100 tenfold phi066)
+  set(_p quick_phi0.63_seed1)
+  set(_fix scenes_packing)
+  if(case STREQUAL "phi066")
+    set(_p ext_phi066)
+    set(_fix extremes_phi066)
+  endif()
+  add_test(NAME extremes_${case}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/extremes.sh ${LMP_EXE} ${PLUGIN} ${EXAMPLES} ${_p} ${case}
+    WORKING_DIRECTORY ${_ext_dir})
+  set_tests_properties(extremes_${case} PROPERTIES FIXTURES_REQUIRED ${_fix})
+endforeach()
+
+# the friction law at its own extremes (no LAMMPS)
+add_executable(test_friction_extremes test_friction_extremes.cpp)
+target_include_directories(test_friction_extremes PRIVATE ${PROJECT_SOURCE_DIR}/src/GRANULAR-STRIBECK)
+target_link_libraries(test_friction_extremes PRIVATE GTest::gtest_main)
+add_test(NAME friction_extremes COMMAND test_friction_extremes)
