@@ -21,7 +21,7 @@ case $case in
                   -var dstrain 1e-4 -var dthermo 1e-4) ;;
   U100)    args=(-var U 100 -var strain_sample 0.5 -var dstrain 0.01 -var dthermo 0.05) ;;
   phi066)  args=(-var model ch -var mu0 0.2) ;;
-  tenfold) args=(-var model ch -var mu0 0.2 -var safety 5) ;;
+  tenfold) args=(-var model ch -var mu0 0.2 -var safety 4) ;;
   precision) args=(-var model ch -var mu0 0.2 -var strain_transient 0.005 -var strain_sample 0.05
                    -var dstrain 2.5e-4 -var dblock 0.001 -var tol 0.5 -var tolZ 0.5) ;;
   maxstrain) args=(-var model ch -var mu0 0.2 -var strain_transient 0.005 -var strain_sample 0.012
@@ -40,8 +40,8 @@ if [ "$case" = tenfold ]; then
   err=$(grep '^ERROR' $out.log || true)
   echo "$err"
   if [ $status -eq 1 ] && echo "$err" | grep -Eq \
-      '^ERROR: Timestep [0-9.e+-]+ s exceeds 1 x the stable limit [0-9.e+-]+ s of compute adv at step 0 \(4\.9[0-9]* x;.*lower the timestep'; then
-    echo "ok: 10 x the advised dt (5 x the limit) stops at step 0 naming the timestep and the limit"; exit 0
+      '^ERROR: Timestep [0-9.e+-]+ s exceeds 1 x the stable limit [0-9.e+-]+ s of compute adv at step 0 \((3\.9[0-9]*|4) x;.*lower the timestep'; then
+    echo "ok: 10 x the advised dt (4 x the limit) stops at step 0 naming the timestep and the limit"; exit 0
   fi
   echo "FAIL: exit status $status, expected 1 and the ERROR above"; exit 1
 fi

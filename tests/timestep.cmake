@@ -74,6 +74,8 @@ gs_dt_error_test(check_factor "Fix dt/check factor 0: must be > 0"
   LINES "compute c all dt/granular\nfix k all dt/check 10 c_c factor 0")
 gs_dt_error_test(check_keyword "Fix dt/check: unknown keyword every"
   LINES "compute c all dt/granular\nfix k all dt/check 10 c_c every 2")
+gs_dt_error_test(check_limit "Fix dt/check limit 0: must be >= 1"
+  LINES "compute c all dt/granular\nfix k all dt/check 10 c_c limit 0")
 gs_dt_error_test(check_missing "Fix dt/check: compute nope does not exist"
   LINES "fix k all dt/check 10 c_nope")
 gs_dt_error_test(check_style "Fix dt/check: compute k is of style ke, not dt/granular"

@@ -97,7 +97,7 @@ double dtmode(double c, double w2)
 /* ---------------------------------------------------------------------- */
 
 ComputeDtGranular::ComputeDtGranular(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), method(POWER), niter(50), list(nullptr),
+    Compute(lmp, narg, arg), method(POWER), niter(50), last(-1), list(nullptr),
     pair(nullptr), nmax(0), acc(nullptr), uvec(nullptr), commcol(0), commbuf(nullptr)
 {
   int iarg = 3;
@@ -149,6 +149,7 @@ ComputeDtGranular::~ComputeDtGranular()
 
 void ComputeDtGranular::init()
 {
+  last = -1;
   pair = force->pair;
   if (!pair || !dynamic_cast<PairGranHookeHistory *>(pair))
     error->all(FLERR,
@@ -193,6 +194,11 @@ void ComputeDtGranular::compute_vector()
 
 void ComputeDtGranular::evaluate()
 {
+  // during a run the atoms do not move between two invocations on one timestep (fix
+  // dt/check and thermo output on the same step): the scalar and vector stay valid
+
+  if (update->whichflag && last == update->ntimestep) return;
+
   auto gran = dynamic_cast<PairGranHookeHistory *>(pair);
   const bool hertz = dynamic_cast<PairGranHertzHistory *>(pair) != nullptr;
   const double kn = gran->*GranSettings::m_kn();
@@ -358,6 +364,7 @@ void ComputeDtGranular::evaluate()
   vector[5] = info[1];
   vector[6] = dmaxall;
   scalar = vector[0];
+  last = update->whichflag ? update->ntimestep : -1;
 }
 
 /* ----------------------------------------------------------------------
@@ -446,8 +453,8 @@ int ComputeDtGranular::pack_forward_comm(int n, int *list, double *buf, int /*pb
 void ComputeDtGranular::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
-  const int last = first + n;
-  for (int i = first; i < last; i++) {
+  const int end = first + n;
+  for (int i = first; i < end; i++) {
     commbuf[i][0] = buf[m++];
     commbuf[i][1] = buf[m++];
     commbuf[i][2] = buf[m++];
@@ -459,8 +466,8 @@ void ComputeDtGranular::unpack_forward_comm(int n, int first, double *buf)
 int ComputeDtGranular::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
-  const int last = first + n;
-  for (int i = first; i < last; i++)
+  const int end = first + n;
+  for (int i = first; i < end; i++)
     for (int k = 0; k < commcol; k++) buf[m++] = commbuf[i][k];
   return m;
 }

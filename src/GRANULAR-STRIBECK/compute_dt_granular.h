@@ -45,6 +45,7 @@ class ComputeDtGranular : public Compute {
  private:
   int method;        // GERSHGORIN or POWER
   int niter;         // power iterations
+  bigint last;       // timestep of the last evaluation during a run, -1 otherwise
   class NeighList *list;
   class Pair *pair;
 

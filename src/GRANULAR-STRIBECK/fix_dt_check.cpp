@@ -8,8 +8,9 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
-   every N steps (and at the start of a run): the atoms are all there and finite, and the
-   timestep is at most factor times the limit of a compute dt/granular; an error otherwise.
+   every N steps (and at the start of a run): the atoms are all there and finite, and, on
+   every nlimit-th of these checks, the timestep is at most factor times the limit of a
+   compute dt/granular; an error otherwise.
    Defined before the fixes that sample the run (fix ave/time), it speaks first.
 ------------------------------------------------------------------------- */
 
@@ -31,7 +32,7 @@ using namespace FixConst;
 
 FixDtCheck::FixDtCheck(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), idcompute(nullptr), compute(nullptr), factor(1.0), limit(0.0),
-    natoms0(0)
+    natoms0(0), nlimit(1), ncheck(0)
 {
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix dt/check", error);
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
@@ -46,6 +47,11 @@ FixDtCheck::FixDtCheck(LAMMPS *lmp, int narg, char **arg) :
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix dt/check factor", error);
       factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(factor > 0.0)) error->all(FLERR, "Fix dt/check factor {}: must be > 0", factor);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "limit") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix dt/check limit", error);
+      nlimit = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (nlimit < 1) error->all(FLERR, "Fix dt/check limit {}: must be >= 1", nlimit);
       iarg += 2;
     } else
       error->all(FLERR, "Fix dt/check: unknown keyword {}", arg[iarg]);
@@ -86,6 +92,7 @@ void FixDtCheck::init()
 void FixDtCheck::setup(int /*vflag*/)
 {
   natoms0 = atom->natoms;
+  ncheck = 0;
   check();
 }
 
@@ -129,6 +136,9 @@ void FixDtCheck::check()
                "stable limit {:.6g} s of compute {} at the last check",
                anybad, step, dt, limit, idcompute);
 
+  // the limit on every nlimit-th check, the first of a run included
+
+  if (ncheck++ % nlimit) return;
   modify->clearstep_compute();
   if (!(compute->invoked_flag & Compute::INVOKED_SCALAR)) {
     compute->compute_scalar();

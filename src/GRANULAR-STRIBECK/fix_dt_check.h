@@ -40,6 +40,8 @@ class FixDtCheck : public Fix {
   double factor;
   double limit;    // the limit at the last check, 0 before the first
   bigint natoms0;
+  int nlimit;      // evaluate the limit on every nlimit-th check
+  bigint ncheck;   // checks in this run
 
   void check();
 };
