@@ -3,8 +3,8 @@
 
     /usr/bin/python3 bench/accuracy_table.py BUILD
 
-dt:      error of the window means of szz, mu_eff, Z and xi_Z at dt = 0.5 ... 4 x advised
-         against the run at 0.25 x advised (same packing, same strain path), with the CPU
+dt:      error of the window means of szz, mu_eff, Z and xi_Z at dt = 0.25 ... 2 x the
+         limit at rest against the run at 0.125 x (same packing, same strain path), with the CPU
          time of each run, next to the block error of the reference window
 window:  the relative standard error of the same means over windows of 0.1 ... 1 strain:
          the Flyvbjerg-Petersen block error of one run (analysis/stribeck_analysis) and
@@ -78,7 +78,7 @@ def main():
     lines = []
     dtdata = {}
     # ---- dt
-    lines.append("| model | dt / advised | dt (s) | szz | mu_eff | Z | xi_Z | CPU (s) | speed-up |")
+    lines.append("| model | dt / dt_lim (limit at rest) | dt (s) | szz | mu_eff | Z | xi_Z | CPU (s) | speed-up |")
     lines.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for m in ["ch", "sh"]:
         ref = summary(f"dt_{m}_f0.25.log") if os.path.exists(f"dt_{m}_f0.25.log") else None
@@ -96,12 +96,12 @@ def main():
             _, u = cpu(f"dt_{m}_f{f}.time")
             if s is None:
                 err = re.search(r"^ERROR.*", open(log).read(), re.M)
-                lines.append(f"| {m.upper()} | {f} | | run failed: {err.group(0)[:60] if err else '?'} | | | | {u:.0f} | |")
+                lines.append(f"| {m.upper()} | {0.5 * float(f):g} | | run failed: {err.group(0)[7:35] if err else '?'} | | | | - | |")
                 continue
             rel = {k: s[k] / ref[k] - 1 for k in OBS}
             dtdata[m].append((float(f), rel))
             cells = " | ".join(f"{100 * rel[k]:+.2f} %" if f != "0.25" else f"{s[k]:.5g}" for k in OBS)
-            lines.append(f"| {m.upper()} | {f} | {float(p['dt']):.3g} | {cells} | {u:.0f} | "
+            lines.append(f"| {m.upper()} | {0.5 * float(f):g}{' (reference)' if f == '0.25' else ''} | {float(p['dt']):.3g} | {cells} | {u:.0f} | "
                          f"{uref / u:.1f} |")
         lines.append(f"| {m.upper()} | block error of the reference window | | "
                      + " | ".join(f"{100 * refstat[k][1]:.2f} %" if k != "xi_Z" else "-" for k in OBS)
@@ -150,9 +150,13 @@ def main():
             cells = []
             for k in OBS:
                 vals = np.array([x[k][0] for x in st])
-                e = np.std(vals, ddof=1) / math.sqrt(len(vals)) if len(vals) > 1 else float("nan")
-                cells.append(f"{vals.mean():.5g} +- {e:.2g}")
-            lines.append(f"| {name} ({len(st)} seeds) | " + " | ".join(cells) + f" | {u:.0f} |")
+                if len(vals) > 1:
+                    cells.append(f"{vals.mean():.5g} +- {np.std(vals, ddof=1) / math.sqrt(len(vals)):.2g}")
+                elif k != "xi_Z":
+                    cells.append(f"{vals[0]:.5g} +- {vals[0] * st[0][k][1]:.2g} (block)")
+                else:
+                    cells.append(f"{vals[0]:.5g}")
+            lines.append(f"| {name} ({len(st)} seed{'s' if len(st) > 1 else ''}) | " + " | ".join(cells) + f" | {u:.0f} |")
     print("\n".join(lines))
     figure(dtdata, windata, os.path.join(TOP, "doc/timestep-accuracy.png"))
 
@@ -164,14 +168,14 @@ def figure(dtdata, windata, png):
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
     for m, mk in [("ch", "o-"), ("sh", "s--")]:
         for k, c in zip(OBS, ["C0", "C1", "C2", "C3"]):
-            d = [(f, abs(r[k])) for f, r in dtdata.get(m, []) if f > 0.25]
+            d = [(0.5 * f, abs(r[k])) for f, r in dtdata.get(m, []) if f > 0.25]
             if d:
                 ax[0].plot([x[0] for x in d], [max(x[1], 1e-6) for x in d], mk, color=c,
                            label=f"{m.upper()} {k}")
     ax[0].set_xscale("log")
     ax[0].set_yscale("log")
-    ax[0].set_xlabel("dt / advised dt (advised = 0.5 x stable limit)")
-    ax[0].set_ylabel("|relative error| vs dt = 0.25 x advised")
+    ax[0].set_xlabel("dt / stable limit at rest")
+    ax[0].set_ylabel("|relative error| vs dt = 0.125 x limit")
     ax[0].axhline(0.01, color="0.7", lw=0.8)
     ax[0].legend(fontsize=6, ncol=2)
     ax[0].set_title("systematic: timestep (strain 0.05 + 0.1)", fontsize=9)

@@ -4,9 +4,10 @@
 # (N 500) and the paper scene (N 2000) at phi = 0.63, U = 1 cm/s, then
 # bench/accuracy_table.py BUILD draws the table and the figure.
 #   dt:     CH mu0 0.2 and SH Vc 0.06, seed 1, strain 0.05 + 0.1,
-#           dt = 0.25 (reference), 0.5, 1, 2, 4 x advised (fix dt/check off)
-#   window: CH, quick, seeds 1-3, strain 0.2 + 1.0 at the advised dt (sub-windows 0.1 ... 1)
-#   N:      CH, paper scene, seeds 1-2, strain 0.2 + 0.5 at the advised dt
+#           dt = 0.125 (reference), 0.25, 0.5, 1, 2 x the stable limit at rest (-var safety,
+#           fix dt/check off)
+#   window: CH, quick, seeds 1-3, strain 0.2 + 1.0 at 0.5 x the limit (sub-windows 0.1 ... 1)
+#   N:      CH, paper scene, seeds 1-2, strain 0.2 + 0.5 at 0.5 x the limit
 # Resumable: a run whose log has a summary line is not run again.  Two runs at a time.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -28,14 +29,15 @@ for m in "ch -var mu0 0.2" "sh -var mu0 1.0 -var vc 0.06"; do
   mm=${m%% *}
   for f in 0.25 0.5 1 2 4; do
     jobs+=("dt_${mm}_f$f quick_s1 quick -var model $m -var safety $(awk "BEGIN{print 0.5*$f}") -var dtcheck 1e30 -var strain_transient 0.05 -var strain_sample 0.1")
+    # (f: dt in units of 0.5 x the limit at rest, the safety of the deck when these ran)
   done
 done
 m="ch -var mu0 0.2"
 for s in 1 2 3; do
-  jobs+=("win_ch_s$s quick_s$s quick -var model $m -var strain_transient 0.2 -var strain_sample 1.0")
+  jobs+=("win_ch_s$s quick_s$s quick -var model $m -var safety 0.5 -var strain_transient 0.2 -var strain_sample 1.0")
 done
 for s in 1 2; do
-  jobs+=("n2000_ch_s$s paper_s$s paper -var model $m -var strain_transient 0.2 -var strain_sample 0.5")
+  jobs+=("n2000_ch_s$s paper_s$s paper -var model $m -var safety 0.5 -var strain_transient 0.2 -var strain_sample 0.5")
 done
 run() {  # run NAME PACKING SCENE ARGS...
   local name=$1 pack=$2 scene=$3; shift 3
