@@ -5,6 +5,8 @@
 # end, every number of its summary line and of its time series finite, no atom lost (fix
 # dt/check and thermo_modify lost error would stop it).  CASE tenfold runs at 10 x the
 # advised dt and must stop at once with an ERROR naming the timestep and the limit.
+# CASE lost: 2 x the limit with fix dt/check's limit off: the run loses atoms and must stop
+# with an ERROR naming them (not an error of a compute that finds no grains).
 # CASE precision: the window (at most 0.05) must end by precision after exactly 8 blocks
 # of 0.001 (tol 0.5 is met at once); CASE maxstrain: tol 1e-9 is never met, the window
 # ends at its largest strain; both: the summary equals the averages of the window samples.
@@ -22,6 +24,7 @@ case $case in
   U100)    args=(-var U 100 -var strain_sample 0.5 -var dstrain 0.01 -var dthermo 0.05) ;;
   phi066)  args=(-var model ch -var mu0 0.2) ;;
   tenfold) args=(-var model ch -var mu0 0.2 -var safety 4) ;;
+  lost)    args=(-var model ch -var mu0 0.2 -var dt 1.5e-4 -var dtcheck 1e30) ;;
   precision) args=(-var model ch -var mu0 0.2 -var strain_transient 0.005 -var strain_sample 0.05
                    -var dstrain 2.5e-4 -var dblock 0.001 -var tol 0.5 -var tolZ 0.5) ;;
   maxstrain) args=(-var model ch -var mu0 0.2 -var strain_transient 0.005 -var strain_sample 0.012
@@ -36,6 +39,15 @@ status=0
   -var scene quick -var packing "$packing" "${args[@]}" -var out $out || status=$?
 dtline=$(grep '^shear: dt = ' $out.log || true)
 echo "${dtline:-no timestep line}"
+if [ "$case" = lost ]; then
+  err=$(grep '^ERROR' $out.log || true)
+  echo "$err"
+  if [ $status -eq 1 ] && echo "$err" | grep -Eq '^ERROR: Lost atoms at step [0-9]+: [0-9]+ of 550 left; timestep 0.00015 s' \
+      && ! grep -q '^ERROR.*contact/fluct' $out.log; then
+    echo "ok: a run at 2 x the limit with the check off stops naming the lost atoms"; exit 0
+  fi
+  echo "FAIL: exit status $status, expected 1 and the lost-atoms ERROR above"; exit 1
+fi
 if [ "$case" = tenfold ]; then
   err=$(grep '^ERROR' $out.log || true)
   echo "$err"

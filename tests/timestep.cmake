@@ -95,7 +95,7 @@ add_test(NAME extremes_prepare_phi066
           -var phi 0.66 -var seed 1 -var out ext_phi066 -var dtguard yes -var plugin ${PLUGIN}
   WORKING_DIRECTORY ${_ext_dir})
 set_tests_properties(extremes_prepare_phi066 PROPERTIES FIXTURES_SETUP extremes_phi066)
-foreach(case vc0 vc6e-6 vcinf mu0 mu10 stiff U100 tenfold phi066 precision maxstrain)
+foreach(case vc0 vc6e-6 vcinf mu0 mu10 stiff U100 tenfold lost phi066 precision maxstrain)
   set(_p quick_phi0.63_seed1)
   set(_fix scenes_packing)
   if(case STREQUAL "phi066")
