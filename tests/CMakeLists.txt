@@ -76,3 +76,24 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)
 endif()
+
+# 4. the opt variant gran/hertz/history/stribeck/opt: digit for digit the exact path, its
+# selection by suffix, restart files (and the restart round trip of 2. with -sf opt)
+add_executable(test_pair_opt test_pair_opt.cpp lammps_fixture.cpp)
+target_include_directories(test_pair_opt PRIVATE ${PROJECT_SOURCE_DIR}/src/GRANULAR-STRIBECK)
+target_link_libraries(test_pair_opt PRIVATE lammps_lib GTest::gtest)
+target_compile_definitions(test_pair_opt PRIVATE GS_PLUGIN="${PLUGIN}" GS_EXAMPLES="${EXAMPLES}")
+add_dependencies(test_pair_opt granularstribeckplugin)
+add_test(NAME pair_opt_np1 COMMAND test_pair_opt)
+add_test(NAME pair_opt_np2
+  COMMAND ${MPIEXEC_PROGRAM} -np 2 $<TARGET_FILE:test_pair_opt> --gtest_filter=OptPacking.*:OptVariants.*:OptRestart.*)
+set(OPT_WORKDIR ${CMAKE_CURRENT_BINARY_DIR}/opt)
+file(MAKE_DIRECTORY ${OPT_WORKDIR})
+foreach(np 1 2)
+  add_test(NAME restart_roundtrip_opt_np${np}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_roundtrip.sh ${CMAKE_CURRENT_SOURCE_DIR}/lmp_sf_opt.sh
+            ${PLUGIN} ${EXAMPLES} ${np}
+    WORKING_DIRECTORY ${OPT_WORKDIR})
+endforeach()
+set_tests_properties(pair_opt_np1 pair_opt_np2 restart_roundtrip_opt_np1 restart_roundtrip_opt_np2
+  PROPERTIES ENVIRONMENT "${MPI_ENV};GS_LMP=${LMP_EXE}")

@@ -13,6 +13,7 @@
 #include "compute_contact_fluct.h"
 #include "compute_stress_wall.h"
 #include "pair_gran_hertz_history_stribeck.h"
+#include "pair_gran_hertz_history_stribeck_opt.h"
 
 using namespace LAMMPS_NS;
 
@@ -27,6 +28,11 @@ using namespace LAMMPS_NS;
 static Pair *pair_gran_hertz_history_stribeck_creator(LAMMPS *lmp)
 {
   return new PairGranHertzHistoryStribeck(lmp);
+}
+
+static Pair *pair_gran_hertz_history_stribeck_opt_creator(LAMMPS *lmp)
+{
+  return new PairGranHertzHistoryStribeckOpt(lmp);
 }
 
 static Compute *compute_contact_fluct_creator(LAMMPS *lmp, int argc, char **argv)
@@ -60,6 +66,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.author = "GRANULAR-STRIBECK developers";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_gran_hertz_history_stribeck_creator;
   plugin.handle = handle;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "gran/hertz/history/stribeck/opt";
+  plugin.info = "gran/hertz/history/stribeck, compute() specialised at compile time v0.1";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_gran_hertz_history_stribeck_opt_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";

@@ -1,0 +1,50 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+   GRANULAR-STRIBECK plugin package; see its README.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(gran/hertz/history/stribeck/opt,PairGranHertzHistoryStribeckOpt);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_GRAN_HERTZ_HISTORY_STRIBECK_OPT_H
+#define LMP_PAIR_GRAN_HERTZ_HISTORY_STRIBECK_OPT_H
+
+#include "pair_gran_hertz_history_stribeck.h"
+
+namespace LAMMPS_NS {
+
+// gran/hertz/history/stribeck with a compute() specialised at compile time on what the run
+// uses (the OPT-package way); same settings, restart data, single() and results, digit for
+// digit: see doc/pair_gran_hertz_history_stribeck_opt.rst
+
+class PairGranHertzHistoryStribeckOpt : public PairGranHertzHistoryStribeck {
+ public:
+  PairGranHertzHistoryStribeckOpt(class LAMMPS *);
+  ~PairGranHertzHistoryStribeckOpt() override;
+  void compute(int, int) override;
+  double memory_usage() override;
+
+ protected:
+  int maxcontact;    // length of each contact array
+  int *cslot;        // per contact of I: neighbour slot jj, atom j
+  double *cbuf;      // per contact of I: rsq, radj, r, 1/r, 1/rsq, polyhertz, meff
+
+  void grow_contact(int);
+
+  template <int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK, int FREEZE> void eval();
+  template <int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK> void eval_freeze();
+  template <int NEWTON_PAIR, int EVFLAG, int TDAMP> void eval_stribeck();
+  template <int NEWTON_PAIR, int EVFLAG> void eval_tdamp();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
