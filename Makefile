@@ -8,7 +8,7 @@ export CCACHE_BASEDIR := $(CURDIR)
 export OMPI_ALLOW_RUN_AS_ROOT := 1
 export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM := 1
 
-.PHONY: all deps configure build test demo clean
+.PHONY: all deps configure build test demo bench clean
 
 all: build
 
@@ -30,6 +30,11 @@ test: build
 
 demo: build
 	scripts/demo.sh $(BUILD)
+
+# throughput of the pair styles, side by side (doc/benchmarks.md); BENCH=quick: ~4 min
+BENCH ?= full
+bench: build
+	bench/bench.sh $(BUILD) $(BENCH)
 
 clean:
 	rm -rf $(BUILD)

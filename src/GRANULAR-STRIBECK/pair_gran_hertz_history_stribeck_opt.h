@@ -33,8 +33,8 @@ class PairGranHertzHistoryStribeckOpt : public PairGranHertzHistoryStribeck {
 
  protected:
   int maxcontact;    // length of each contact array
-  int *cslot;        // per contact of I: neighbour slot jj, atom j
-  double *cbuf;      // per contact of I: rsq, radj, r, 1/r, 1/rsq, polyhertz, meff
+  int *cslot;        // per contact of a block of atoms I: neighbour slot jj, atom j, atom i
+  double *cbuf;      // per contact: rsq, radj, r, 1/r, 1/rsq, polyhertz, meff
 
   void grow_contact(int);
 
