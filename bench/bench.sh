@@ -16,11 +16,14 @@
 # is to stock ch measured in this invocation.  Packings and pre-sheared restart files are
 # made once and kept in BUILD/bench.  quick: part 1 at phi = 0.64 only, parts 2-3 skipped
 # (about 4 min); full: about 20 min.  Background campaign runs (/campaign-runs/) are
-# paused during the timed runs, at most a few minutes at a time, and always resumed.
+# paused during the timed runs, at most a few minutes at a time, and always resumed; run
+# as root, the timed runs get the highest priority (bench/boost.sh).
 set -euo pipefail
 build=$(cd "${1:-build}" && pwd)
 mode=${2:-full}
 reps=${REPEATS:-3}
+parts=${PARTS:-1 2 3 4}    # a subset reruns those parts and keeps the other results
+has() { case " $parts " in *" $1 "*) return 0 ;; esac; return 1; }
 top=$(cd "$(dirname "$0")/.." && pwd)
 lmp=$build/_deps/lammps-build/lmp
 plugin=$build/granularstribeckplugin.so
@@ -33,17 +36,22 @@ PYTHON=/usr/bin/python3
 
 resume() { pkill -CONT -f /campaign-runs/ 2> /dev/null || true; }
 pause() { pkill -STOP -f /campaign-runs/ 2> /dev/null || true; }
-trap resume EXIT INT TERM
+trap resume EXIT
+trap 'resume; exit 1' INT TERM
 
 lmprun() {  # lmprun NP ARGS...
   local np=$1
   shift
   if [ "$np" -gt 1 ]; then
-    mpirun -np "$np" --oversubscribe "$lmp" -nocite -screen none -var plugin "$plugin" "$@"
+    $NICE mpirun -np "$np" --oversubscribe "$lmp" -nocite -screen none -var plugin "$plugin" "$@"
   else
-    "$lmp" -nocite -screen none -var plugin "$plugin" "$@"
+    $NICE "$lmp" -nocite -screen none -var plugin "$plugin" "$@"
   fi
 }
+# timed runs at the highest priority, in a scheduling group of their own (root only,
+# bench/boost.sh): on the shared machine they then get a whole core (CPU use ~99 %)
+NICE=""
+prio() { if [ "$(id -u)" = 0 ]; then NICE="setsid -w $top/bench/boost.sh"; fi; }
 
 # ---- packings (examples/prepare) and pre-sheared states --------------------------------
 
@@ -107,12 +115,15 @@ run_cases() {  # run_cases FILE-OF-CASES (lines: CASE STATE VARIANT NP STEPS)
   local r
   for r in $(seq "$reps"); do
     pause
-    while read -r c s v np st; do timed "$c" "$s" "$v" "$np" "$st" "$r"; done < "$1"
+    prio
+    while read -r c s v np st; do timed "$c" "$s" "$v" "$np" "$st" "$r" < /dev/null; done < "$1"
+    NICE=""
     resume
   done
 }
 
-: > "$RESULTS"
+touch "$RESULTS" "$work/twoone.txt"
+if [ "$parts" = "1 2 3 4" ]; then : > "$RESULTS"; : > "$work/twoone.txt"; fi
 if [ "$mode" = quick ]; then phis="0.64"; else phis="0.58 0.61 0.64"; fi
 variants="ch granular sh_inf sh_0.06 opt_inf opt_0.06"
 
@@ -125,10 +136,12 @@ for phi in $phis; do
     echo "paper$phi $(state_of "paper$phi" $v) $v 1 4000" >> cases1
   done
 done
-echo "bench: part 1, $(wc -l < cases1) cases x $reps repeats" >&2
-run_cases cases1
+if has 1; then
+  echo "bench: part 1, $(wc -l < cases1) cases x $reps repeats" >&2
+  run_cases cases1
+fi
 
-if [ "$mode" != quick ]; then
+if [ "$mode" != quick ] && has 2; then
   # part 2: N = 500 ... 32000 at phi = 0.64, 1 and 2 ranks; about 8e6 atom-steps a run
   prepare quick 0.64
   preshear N500 packings/quick_phi0.64.data 1 ch 40000
@@ -149,11 +162,14 @@ if [ "$mode" != quick ]; then
   done
   echo "bench: part 2, $(wc -l < cases2) cases x $reps repeats" >&2
   run_cases cases2
+fi
 
+if [ "$mode" != quick ] && has 3; then
   # part 3: two independent 1-rank runs at the same time against one 2-rank run, N = 8000
   for r in $(seq "$reps"); do
     for v in ch opt_inf; do
       pause
+      prio
       t0=$(date +%s.%N)
       timed pair1 "$(state_of N8000 $v)" $v 1 1000 "$r.a" &
       timed pair2 "$(state_of N8000 $v)" $v 1 1000 "$r.b" &
@@ -161,6 +177,7 @@ if [ "$mode" != quick ]; then
       t1=$(date +%s.%N)
       timed single "$(state_of N8000 $v)" $v 2 1000 "$r"
       t2=$(date +%s.%N)
+      NICE=""
       resume
       echo "twoone $v $r $(awk -v a="$t0" -v b="$t1" -v c="$t2" 'BEGIN {print b-a, c-b}')" \
         >> "$work/twoone.txt"
@@ -169,8 +186,8 @@ if [ "$mode" != quick ]; then
 fi
 
 # part 4: instruction counts of the pair compute, 200 steps from the phi = 0.64 state
-: > "$work/callgrind.txt"
-for v in ch sh_inf opt_inf sh_0.06 opt_0.06 granular; do
+has 4 && : > "$work/callgrind.txt"
+has 4 && for v in ch sh_inf opt_inf sh_0.06 opt_0.06 granular; do
   # shellcheck disable=SC2046
   valgrind --tool=callgrind --callgrind-out-file="runs/cg.$v" "$lmp" -nocite -screen none \
     -log none -var plugin "$plugin" -in "$deck" -var from restart \
@@ -182,7 +199,7 @@ for v in ch sh_inf opt_inf sh_0.06 opt_0.06 granular; do
 done
 
 # contacts at the Coulomb cap in the timed state (phi = 0.64), from compute pair/local
-for v in ch sh_0.06; do
+has 4 && for v in ch sh_0.06; do
   # shellcheck disable=SC2046
   lmprun 1 -log none -in "$deck" -var from restart -var file "$(state_of paper0.64 $v)" \
     -var nsteps 0 -var contacts yes -var out "runs/state.$v" $(args_of $v) > /dev/null

@@ -75,6 +75,8 @@ def ratios(case, v, np, base="ch", cpu=False):
 
 
 ghz = clock_ghz()
+with open(os.path.join(work, "clock.ghz"), "w") as f:
+    f.write(f"{ghz}\n")
 print(f"# core clock (dependent-add chain, CPU time): {ghz:.2f} GHz; repeats per figure: "
       f"{len(pick(rows[0]['case'], 'ch', 1)) if rows else 0}")
 
@@ -130,24 +132,21 @@ if mode != "quick":
                   f" {100 * med(eff):.0f} % | {100 * min(eff):.0f}-{100 * max(eff):.0f} % |"
                   f" {qs} |")
 
-    path = os.path.join(work, "twoone.txt")
-    if os.path.exists(path):
-        print("\n## 3. N = 8000: two independent 1-rank runs at once against one 2-rank run\n")
-        print("| variant | two 1-rank runs: katom-steps/s | one 2-rank run | ratio |")
-        print("|---|---:|---:|---:|")
-        tw = {}
-        with open(path) as f:
-            for line in f:
-                p = line.split()
-                tw.setdefault(p[1], []).append((float(p[3]), float(p[4])))
-        for v, ts in tw.items():
-            atoms = pick("single", v, 2)[0]["atoms"] if pick("single", v, 2) else 0
-            steps = pick("single", v, 2)[0]["steps"] if pick("single", v, 2) else 0
-            two = [2 * atoms * steps / a / 1e3 for a, _ in ts]
-            one = [atoms * steps / b / 1e3 for _, b in ts]
-            rat = [a / b for a, b in zip(two, one)]
-            print(f"| {NAMES[v]} | {med(two):.0f} | {med(one):.0f} | {med(rat):.2f}"
-                  f" ({spread(rat)}) |")
+    p1, p2 = {}, {}
+    for v in ["ch", "opt_inf"]:
+        a1, a2, one = pick("pair1", v, 1), pick("pair2", v, 1), pick("single", v, 2)
+        if not (a1 and a2 and one):
+            continue
+        if v == "ch":
+            print("\n## 3. N = 8000: two independent 1-rank runs at once against one 2-rank run\n")
+            print("| variant | two 1-rank runs at once: katom-steps/s (sum) | one 2-rank run |"
+                  " ratio (min-max) |")
+            print("|---|---:|---:|---:|")
+        two = [(thr(x) + thr(y)) / 1e3 for x, y in zip(a1, a2)]
+        sgl = [thr(z) / 1e3 for z in one]
+        rat = [x / y for x, y in zip(two, sgl)]
+        print(f"| {NAMES[v]} | {med(two):.0f} | {med(sgl):.0f} | {med(rat):.2f}"
+              f" ({spread(rat)}) |")
 
 print("\n## 4. instructions of the pair compute (valgrind callgrind), 200 steps, phi = 0.64\n")
 print("| variant | instructions | vs stock | per neighbour pair and step |")
@@ -186,6 +185,6 @@ for v, mu0 in [("ch", 1.0), ("sh_0.06", None)]:
                 ntouch += 1
                 if fs >= (1 - 1e-9) * mu * abs(fn) * dist:
                     ncap += 1
-    print(f"- {NAMES[v]}: {npair} neighbour pairs within the cutoff, {ntouch} touching"
-          f" ({100 * ntouch / max(npair, 1):.0f} %), {ncap} of them at the Coulomb cap"
+    print(f"- {NAMES[v]}: {ntouch} contacts (of {neigh} neighbour pairs:"
+          f" {100 * ntouch / max(neigh, 1):.0f} %), {ncap} of them at the Coulomb cap"
           f" ({100 * ncap / max(ntouch, 1):.1f} %)")
