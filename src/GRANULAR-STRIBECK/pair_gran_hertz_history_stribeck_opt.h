@@ -32,7 +32,7 @@ class PairGranHertzHistoryStribeckOpt : public PairGranHertzHistoryStribeck {
   double memory_usage() override;
 
  protected:
-  int maxcontact;    // length of each contact array
+  int maxcontact;    // length of each contact array (contacts of a block of atoms)
   int *cslot;        // per contact of a block of atoms I: neighbour slot jj, atom j, atom i
   double *cbuf;      // per contact: rsq, radj, r, 1/r, 1/rsq, polyhertz, meff
 
