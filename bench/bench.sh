@@ -15,7 +15,8 @@
 # Every figure is the median of REPEATS interleaved runs (min-max beside it); every ratio
 # is to stock ch measured in this invocation.  Packings and pre-sheared restart files are
 # made once and kept in BUILD/bench.  quick: part 1 at phi = 0.64 only, parts 2-3 skipped
-# (about 4 min); full: about 20 min.  Background campaign runs (/campaign-runs/) are
+# (about 3 min); full: about 13 min with REPEATS=5 (10 min more the first time).
+# PARTS="2 3": rerun only those parts, keeping the other results.  Background campaign runs (/campaign-runs/) are
 # paused during the timed runs, at most a few minutes at a time, and always resumed; run
 # as root, the timed runs get the highest priority (bench/boost.sh).
 set -euo pipefail
