@@ -4,7 +4,8 @@
 # with CH (stock gran/hertz/history, mu0 = 0.2) and SH (gran/hertz/history/stribeck,
 # mu0 = 1, Vc = 0.06 cm/s) side by side on two cores, and draws the two stress time series
 # side by side (as Fig. 7 b-c of Lo & Tsai) with the analysis package.
-# Environment: DEMO_STRAIN (default 1.0: transient 0.2 + window), DEMO_OUT (folder).
+# Environment: DEMO_STRAIN (default 1.0: transient 0.2 + window), DEMO_OUT (folder),
+# DEMO_SF (default "-sf opt"; empty: the exact pair style).
 set -euo pipefail
 build=$(cd "${1:-build}" && pwd)
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -27,7 +28,9 @@ echo "demo: preparing the quick packing, phi = 0.63 (log $out/log.prepare)"
   -var scene quick -var phi 0.63 -var seed 1 -var out packing
 grep '^prepare: measured' log.prepare
 
-common=(-nocite -screen none -in "$top/examples/shear/in.shear" -var plugin "$plugin"
+# -sf opt: SH runs gran/hertz/history/stribeck/opt, the same numbers digit for digit in less
+# time (doc/benchmarks.md); CH stays stock gran/hertz/history, which has no opt variant
+common=(-nocite -screen none ${DEMO_SF--sf opt} -in "$top/examples/shear/in.shear" -var plugin "$plugin"
         -var scene quick -var packing packing -var U 1.0
         -var strain_transient 0.2 -var strain_sample "$window" -var dthermo 0.05)
 echo "demo: shearing with CH and SH side by side, strain $strain (logs $out/log.ch, log.sh)"
