@@ -63,7 +63,7 @@ def check(doc, prefix, log):
         fail(f"model {p['model']} / scene {p['scene']}")
     if p["model"] == "CH" and p["Vc"] != math.inf:
         fail("CH run with Vc != inf")
-    f = {k: float(v) for k, v in p.items() if k not in ("model", "scene", "prep")}
+    f = {k: float(v) for k, v in p.items() if k not in ("model", "scene", "prep", "ended")}
     close(f["phi"] * f["Lx"] * f["Ly"] * f["Z0"], f["N"] * V_MEAN * f["d"]**3, 1e-12,
           "phi*Lx*Ly*Z0 vs N*V_mean")
     close(f["gammadot"], f["U"] / f["Z0"], 1e-12, "gammadot vs U/Z0")
@@ -79,8 +79,12 @@ def check(doc, prefix, log):
               f"strain of sample {i}")
     if c["v_strain"][0] != 0.0 or len(set(np.diff(c["TimeStep"]))) != 1:
         fail("samples do not start at strain 0 or are not evenly spaced")
-    close(c["v_strain"][-1], f["strain_transient"] + f["strain_sample"], 1e-9,
-          "last strain vs strain_transient + strain_sample")
+    close(c["v_strain"][-1], f["strain_transient"] + f["strain_run"], 1e-9,
+          "last strain vs strain_transient + strain_run")
+    if p["ended"] == "strain":
+        close(f["strain_run"], f["strain_sample"], 1e-9, "strain_run vs strain_sample")
+    elif p["ended"] != "precision":
+        fail(f"ended = {p['ended']}: must be strain or precision")
 
     w = c["v_strain"] >= f["strain_transient"]
     mine = {"samples": w.sum(),
