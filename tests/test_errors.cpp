@@ -133,3 +133,48 @@ static const BadInput compute_cases[] = {
      SH "set atom 1 z 5.45\nset atom 1 x 6.5\ncompute c lower stress/wall" THERMO, along_z()},
 };
 INSTANTIATE_TEST_SUITE_P(Computes, Errors, ::testing::ValuesIn(compute_cases), case_name);
+
+// compute dt/granular and fix dt/check: a grain on a frozen grain (fix freeze)
+#define GRAN "pair_style gran/hertz/history 1.5e7 NULL 1.5e5 NULL 0.5 0\npair_coeff * *\n"
+#define FROZEN "group wall id 1\nfix frz wall freeze\n"
+#define DT "compute c all dt/granular"
+
+static const BadInput timestep_cases[] = {
+    {"dt_method", "Compute dt/granular method exact: must be gershgorin or power",
+     GRAN FROZEN DT " method exact", along_z()},
+    {"dt_method_missing", "Illegal compute dt/granular method command: missing argument",
+     GRAN FROZEN DT " method", along_z()},
+    {"dt_iterations", "Compute dt/granular iterations 0: must be at least 1",
+     GRAN FROZEN DT " iterations 0", along_z()},
+    {"dt_keyword", "Compute dt/granular: unknown keyword safety",
+     GRAN FROZEN DT " safety 0.5", along_z()},
+    {"dt_radius", "Compute dt/granular requires atom attributes radius and rmass", LJ DT,
+     along_z("atomic")},
+    {"dt_pair_lj", "Compute dt/granular requires pair style gran/hooke.*not lj/cut",
+     LJ FROZEN DT, along_z()},
+    {"dt_pair_granular", "Compute dt/granular requires pair style gran/hooke.*not granular",
+     "pair_style granular\npair_coeff * * hertz/material 1e8 0.3 0.3 tangential "
+     "linear_nohistory 1.0 0.4 damping mass_velocity\n" FROZEN DT "\nthermo_style custom step c_c",
+     along_z()},
+    {"check_args", "Illegal fix dt/check command: missing argument",
+     GRAN FROZEN "fix k all dt/check 10", along_z()},
+    {"check_every", "Fix dt/check N 0: must be > 0",
+     GRAN FROZEN DT "\nfix k all dt/check 0 c_c", along_z()},
+    {"check_cid", "Fix dt/check c: expected c_ID of a compute dt/granular",
+     GRAN FROZEN DT "\nfix k all dt/check 10 c", along_z()},
+    {"check_factor", "Fix dt/check factor 0: must be > 0",
+     GRAN FROZEN DT "\nfix k all dt/check 10 c_c factor 0", along_z()},
+    {"check_keyword", "Fix dt/check: unknown keyword every",
+     GRAN FROZEN DT "\nfix k all dt/check 10 c_c every 2", along_z()},
+    {"check_limit", "Fix dt/check limit 0: must be >= 1",
+     GRAN FROZEN DT "\nfix k all dt/check 10 c_c limit 0", along_z()},
+    {"check_missing", "Fix dt/check: compute nope does not exist",
+     GRAN FROZEN "fix k all dt/check 10 c_nope", along_z()},
+    {"check_style", "Fix dt/check: compute k is of style ke, not dt/granular",
+     GRAN FROZEN "compute k all ke\nfix c all dt/check 10 c_k", along_z()},
+    {"check_tenfold",
+     "Timestep 0.001 s exceeds 1 x the stable limit .* of compute c at step 0 .*: lower the "
+     "timestep",
+     GRAN FROZEN DT "\nfix k all dt/check 10 c_c\ntimestep 1e-3", along_z()},
+};
+INSTANTIATE_TEST_SUITE_P(Timestep, Errors, ::testing::ValuesIn(timestep_cases), case_name);

@@ -1,5 +1,5 @@
-# compute dt/granular and fix dt/check: gtest on 1 and 2 ranks, bad input through the lmp
-# executable.  Included by tests/CMakeLists.txt (PLUGIN, EXAMPLES, MPI_ENV, gs_expect_error).
+# compute dt/granular and fix dt/check: gtest on 1 and 2 ranks (bad input: test_errors.cpp).
+# Included by tests/CMakeLists.txt (PLUGIN, EXAMPLES, MPI_ENV).
 
 add_executable(test_dt_granular test_dt_granular.cpp lammps_fixture.cpp)
 target_include_directories(test_dt_granular PRIVATE ${PROJECT_SOURCE_DIR}/src/GRANULAR-STRIBECK)
@@ -12,89 +12,7 @@ add_test(NAME dt_granular_np2 COMMAND ${MPIEXEC_PROGRAM} -np 2 $<TARGET_FILE:tes
   --gtest_filter=*Lattice*:*OneGrain*)
 set_tests_properties(dt_granular_np1 dt_granular_np2 PROPERTIES ENVIRONMENT "${MPI_ENV}")
 
-# gs_expect_error(TEST REGEX DECK): lmp on the text DECK must stop with an ERROR matching
-# REGEX and exit status 1 (tests/expect_error.sh)
-set(_dt_err_dir ${CMAKE_CURRENT_BINARY_DIR}/dt_error_decks)
-set(PLUGIN_PATH ${CMAKE_BINARY_DIR}/granularstribeckplugin.so)
-function(gs_expect_error test regex deck)
-  file(WRITE ${_dt_err_dir}/in.${test} "${deck}")
-  add_test(NAME ${test}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "${regex}" ${LMP_EXE} -nocite -log none
-            -in ${_dt_err_dir}/in.${test})
-  set_tests_properties(${test} PROPERTIES ENVIRONMENT "${MPI_ENV}")
-endfunction()
-
-# gs_dt_error_test(NAME REGEX [ATOM_STYLE style] [PAIR "pair_style ..."] LINES "...")
-# a grain on a frozen wall grain; the deck ends with run 0
-
-function(gs_dt_error_test name regex)
-  cmake_parse_arguments(E "" "ATOM_STYLE;PAIR;LINES" "" ${ARGN})
-  if(NOT E_ATOM_STYLE)
-    set(E_ATOM_STYLE sphere)
-  endif()
-  if(NOT E_PAIR)
-    set(E_PAIR "pair_style gran/hertz/history 1.5e7 NULL 1.5e5 NULL 0.5 0\npair_coeff * *")
-  endif()
-  set(mass "")
-  set(freeze "fix frz wall freeze")
-  if(E_ATOM_STYLE STREQUAL "atomic")
-    set(mass "mass * 1.0")
-    set(freeze "")
-  endif()
-  gs_expect_error(dt_error_${name} "${regex}"
-"units cgs
-atom_style ${E_ATOM_STYLE}
-comm_modify vel yes
-region box block 0 4 0 4 0 4
-create_box 1 box
-create_atoms 1 single 1.0 1.0 1.0
-create_atoms 1 single 1.0 1.0 1.98
-${mass}
-group wall id 1
-plugin load ${PLUGIN_PATH}
-${E_PAIR}
-${freeze}
-${E_LINES}
-run 0
-")
-endfunction()
-
-gs_dt_error_test(method "Compute dt/granular method exact: must be gershgorin or power"
-  LINES "compute c all dt/granular method exact")
-gs_dt_error_test(method_missing "Illegal compute dt/granular method command: missing argument"
-  LINES "compute c all dt/granular method")
-gs_dt_error_test(iterations "Compute dt/granular iterations 0: must be at least 1"
-  LINES "compute c all dt/granular iterations 0")
-gs_dt_error_test(keyword "Compute dt/granular: unknown keyword safety"
-  LINES "compute c all dt/granular safety 0.5")
-gs_dt_error_test(radius "Compute dt/granular requires atom attributes radius and rmass"
-  ATOM_STYLE atomic PAIR "pair_style lj/cut 1.0\npair_coeff * * 1.0 1.0"
-  LINES "compute c all dt/granular")
-gs_dt_error_test(pair_lj "Compute dt/granular requires pair style gran/hooke.*not lj/cut"
-  PAIR "pair_style lj/cut 1.0\npair_coeff * * 1.0 1.0" LINES "compute c all dt/granular")
-gs_dt_error_test(pair_granular "Compute dt/granular requires pair style gran/hooke.*not granular"
-  PAIR "pair_style granular\npair_coeff * * hertz/material 1e8 0.3 0.3 tangential \
-linear_nohistory 1.0 0.4 damping mass_velocity"
-  LINES "compute c all dt/granular\nthermo_style custom step c_c")
-gs_dt_error_test(check_args "Illegal fix dt/check command: missing argument"
-  LINES "fix k all dt/check 10")
-gs_dt_error_test(check_every "Fix dt/check N 0: must be > 0"
-  LINES "compute c all dt/granular\nfix k all dt/check 0 c_c")
-gs_dt_error_test(check_cid "Fix dt/check c: expected c_ID of a compute dt/granular"
-  LINES "compute c all dt/granular\nfix k all dt/check 10 c")
-gs_dt_error_test(check_factor "Fix dt/check factor 0: must be > 0"
-  LINES "compute c all dt/granular\nfix k all dt/check 10 c_c factor 0")
-gs_dt_error_test(check_keyword "Fix dt/check: unknown keyword every"
-  LINES "compute c all dt/granular\nfix k all dt/check 10 c_c every 2")
-gs_dt_error_test(check_limit "Fix dt/check limit 0: must be >= 1"
-  LINES "compute c all dt/granular\nfix k all dt/check 10 c_c limit 0")
-gs_dt_error_test(check_missing "Fix dt/check: compute nope does not exist"
-  LINES "fix k all dt/check 10 c_nope")
-gs_dt_error_test(check_style "Fix dt/check: compute k is of style ke, not dt/granular"
-  LINES "compute k all ke\nfix c all dt/check 10 c_k")
-gs_dt_error_test(check_tenfold
-  "Timestep 0.001 s exceeds 1 x the stable limit .* of compute c at step 0 .*: lower the timestep"
-  LINES "compute c all dt/granular\nfix k all dt/check 10 c_c\ntimestep 1e-3")
+# bad input of compute dt/granular and fix dt/check: tests/test_errors.cpp (in process)
 
 # the extremes of the parameters: short runs of examples/shear/in.shear at the advised dt
 # (tests/extremes.sh) on the quick packing of tests/scenes.cmake (phi 0.63) and on a small
