@@ -41,3 +41,8 @@ if diff <(sort "$dir/straight/tiny/runs.tsv") <(sort "$dir/killed/tiny/runs.tsv"
 else
   fail "rows differ after kill and resume"
 fi
+if diff <(sort "$dir/straight/tiny/quakes.tsv") <(sort "$dir/killed/tiny/quakes.tsv"); then
+  echo "ok: and so do the 4 rows of the quake table"
+else
+  fail "quake rows differ after kill and resume"
+fi

@@ -34,6 +34,8 @@ gs_campaign_error(bad_seed "seed 'x': must be a whole number >= 1"
   "scene = quick\nphi = 0.6\nseeds = 1 x\nU = 1\nstrain_transient = 0\nstrain_sample = 1\nmaterial a = model=ch mu0=0.2\n")
 gs_campaign_error(zero_U "U '0': must be a number > 0"
   "scene = quick\nphi = 0.6\nseeds = 1\nU = 0\nstrain_transient = 0\nstrain_sample = 1\nmaterial a = model=ch mu0=0.2\n")
+gs_campaign_error(bad_keep "keep 'dumps': must be none or series"
+  "${_camp_ok}keep = dumps\nmaterial a = model=ch mu0=0.2\n")
 
 # a tiny campaign killed with SIGKILL mid-run resumes to the rows of an uninterrupted one
 add_test(NAME campaign_kill_resume
