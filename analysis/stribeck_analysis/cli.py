@@ -205,6 +205,65 @@ def cmd_timeseries(a, runs):
         plots.plot_timeseries(runs, res, a.output)
 
 
+def cmd_claims(a, tables):
+    """Figs. 4-8 and campaigns/claims.tsv from campaign tables (stribeck_analysis.claims)."""
+    import glob
+    import os
+
+    from . import claims as cl
+    from . import plots
+    rows = cl.load_rows(tables, a.scene)
+    phic = cl.read_phic(a.phic, a.convention, a.scene)
+    out = []
+    pcs = [cl.pair_collapse(p, rows, phic, a.convention) for p in cl.PAIRS]
+    for pc in pcs:
+        out += cl.collapse_claims(pc)
+    out += cl.mu_claims(rows)
+    series = sorted(p for t in tables for p in
+                    glob.glob(os.path.join(os.path.dirname(os.path.abspath(t)), "series",
+                                           "*.params")))
+    runs = [load_run(p) for p in series]
+    quakes = [qk.run_quakes(r, "szz") for r in runs]
+    out += cl.series_claims(runs, quakes)
+    out += cl.state_claims(rows, phic, a.convention)
+    _table("claim paper ours err verdict note".split(),
+           [(c.claim, c.paper, c.ours, c.err, c.verdict, c.note) for c in out])
+    if a.output:
+        cl.write_claims(out, a.output, a.command_text)
+    if a.figures:
+        os.makedirs(a.figures, exist_ok=True)
+        f = lambda n: os.path.join(a.figures, n)  # noqa: E731
+        plots.plot_pair_collapses([pc for pc in pcs if pc.pair.fig == 4], f("fig4_collapse.png"))
+        plots.plot_pair_collapses([pc for pc in pcs if pc.pair.fig == 5], f("fig5_collapse.png"))
+        panels = []
+        for p in (cl.PAIRS[0], cl.PAIRS[2]):
+            rs = cl._pair_rows(p, rows)
+            plat = None
+            if p is cl.PAIRS[0] and {r["model"] for r in rs} == {"CH", "SH"}:
+                ok = [r for r in rs if np.isfinite(r["I"]) and r["I"] > 0]
+                plat = plateau(np.array([r["I"] for r in ok]), np.array([r["mu_eff"] for r in ok]),
+                               np.array([r["mu_eff_se"] for r in ok]))
+            panels.append((f"CH µ0 = {p.mu0:g} / SH Vc = {p.vc:g} (pair {p.name})", rs, plat))
+        plots.plot_mu_pairs(panels, f("fig6_mu_I.png"))
+        if runs:
+            plots.plot_timeseries(runs, quakes, f("fig7_timeseries.png"))
+        sr = cl.state_rows(rows)
+        if sr:
+            key = "phi" if a.convention == "centre" else "phi_inner"
+            prange = (min(r[key] for r in sr), max(r[key] for r in sr))
+            st = []
+            for u in sorted({r["U"] for r in sr}):
+                rs = [r for r in sr if r["U"] == u]
+                g = state_grid([r[key] for r in rs], [r["slipperiness"] for r in rs],
+                               [r["I"] for r in rs], [r["quaking"] for r in rs], a.bins, prange)
+                pts = sorted((math.log10(np.mean([r["slipperiness"] for r in rs
+                                                  if r["Vc"] == vc])), pc)
+                             for vc in {r["Vc"] for r in rs}
+                             for pc in [cl._vc_phic(phic, vc, u)] if pc is not None)
+                st.append((u, g, pts))
+            plots.plot_state_diagram(st, f("fig8_state_diagram.png"))
+
+
 COMMANDS = {
     "summary": (cmd_summary, "per-run time averages with block-averaged errors"),
     "phic": (cmd_phic, "phi_c from the peak of xi_Z(phi), one curve per material/speed"),
@@ -213,6 +272,7 @@ COMMANDS = {
     "quake": (cmd_quake, "quake events, rate, drop sizes and verdict per run"),
     "statediagram": (cmd_statediagram, "phi x slipperiness state diagram per U (SH runs)"),
     "timeseries": (cmd_timeseries, "stress series of runs side by side + mean stresses"),
+    "claims": (cmd_claims, "the paper's Figs. 4-8 claims from campaign tables (claims.tsv)"),
 }
 
 
@@ -226,7 +286,8 @@ def build_parser():
         p = sub.add_parser(name, help=help_, description=help_)
         p.add_argument("runs", nargs="+", metavar="RUN",
                        help="run PREFIX (of PREFIX.params/PREFIX.series) or PREFIX.params"
-                            + ("; or a campaign table TABLE.tsv" if name == "phic" else ""))
+                            + ("; or a campaign table TABLE.tsv" if name == "phic" else "")
+                            if name != "claims" else "campaign table campaigns/NAME/runs.tsv")
         p.add_argument("-o", "--output", metavar="PNG", help="write the figure here")
         p.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
         if name in ("quake", "statediagram", "timeseries"):
@@ -253,6 +314,16 @@ def build_parser():
                             help="also draw phi_c vs mu0 (CH) and lambda_SH (SH)")
     sp["phic"].add_argument("-v", "--verbose", action="store_true",
                             help="print the xi_Z(phi) table of each curve")
+    sp["claims"].add_argument("--phic", metavar="TSV", required=True,
+                              help="our phi_c: campaigns/phic.tsv (scripts/phic-results)")
+    sp["claims"].add_argument("--convention", choices=("centre", "inner"), default="inner",
+                              help="volume-fraction convention of phi and phi_c (default "
+                                   "inner, doc/results.md)")
+    sp["claims"].add_argument("--scene", choices=("quick", "paper"), default="quick")
+    sp["claims"].add_argument("--figures", metavar="DIR", help="write fig4..fig8 PNGs here")
+    sp["claims"].add_argument("--bins", type=int, default=5, help="phi bins of Fig. 8")
+    sp["claims"].add_argument("--command-text", default="scripts/rheology-results",
+                              help="the command column of claims.tsv")
     sp["collapse"].add_argument("--phic", type=float, required=True,
                                 help="critical volume fraction to rescale with")
     sp["rheology"].add_argument("--imax", type=float,
@@ -267,8 +338,14 @@ def main(argv=None):
     """Entry point; returns the exit status."""
     a = build_parser().parse_args(argv)
     try:
-        runs = _load(a.runs, a.quiet, tables=a.command == "phic")
-        COMMANDS[a.command][0](a, runs)
+        if a.command == "claims":
+            bad = [t for t in a.runs if not t.endswith(".tsv")]
+            if bad:
+                raise ValueError(f"claims reads campaign tables (runs.tsv), not {bad[0]}")
+            COMMANDS[a.command][0](a, a.runs)
+        else:
+            runs = _load(a.runs, a.quiet, tables=a.command == "phic")
+            COMMANDS[a.command][0](a, runs)
     except (FormatError, FileNotFoundError, PhiCError, ValueError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

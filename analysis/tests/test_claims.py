@@ -1,0 +1,175 @@
+"""The paper's claims from campaign tables (stribeck_analysis.claims, command `claims`):
+synthetic tables with a known collapse slope, a flat regime B, SH below CH, a mu_eff
+split and quaking cells give the numbers and verdicts they were made with."""
+
+import math
+import os
+
+import numpy as np
+import pytest
+
+from fixturegen import png_size
+from stribeck_analysis import claims as cl
+from test_cli import cli
+
+COLS = ("run model phi U Vc mu0 seed n strain_window Z Z_se xi_Z szz szz_se sxz sxz_se "
+        "szz_bot szz_top sxz_bot sxz_top mu_eff mu_eff_se I sigma_star gdot_star "
+        "slipperiness lambda_SH se_converged Kn gamman Z0 phi_inner code").split()
+KN = 1.5e7
+PHIC = 0.604
+
+
+def _row(model, phi, U, sigma_star, mu=0.3, I=1e-3, seed=1, vc=None, mu0=None):
+    vc = math.inf if model == "CH" else vc
+    mu0 = mu0 if model == "CH" else 1.0
+    szz = sigma_star * KN
+    r = dict(run=f"{model}-{mu0}-{vc}_U{U}_phi{phi}_seed{seed}", model=model, phi=phi, U=U,
+             Vc=vc, mu0=mu0, seed=seed, n=801, strain_window=0.8, Z=5.0, Z_se=0.01, xi_Z=0.1,
+             szz=szz, szz_se=0.01 * szz, sxz=mu * szz, sxz_se=0.01 * szz, szz_bot=szz,
+             szz_top=szz, sxz_bot=mu * szz, sxz_top=mu * szz, mu_eff=mu, mu_eff_se=0.002,
+             I=I, sigma_star=sigma_star, gdot_star=1e-5 * U,
+             slipperiness=0 if model == "CH" else U / 17.0 / vc,
+             lambda_SH=math.inf if model == "CH" else 1e-2 * vc, se_converged="yes", Kn=KN,
+             gamman=1.5e5, Z0=10.786 / phi, phi_inner=phi, code="test")
+    return r
+
+
+def _write(dirpath, rows, quakes=None, prep="frictionless"):
+    os.makedirs(dirpath, exist_ok=True)
+    with open(os.path.join(dirpath, "campaign.def"), "w") as fh:
+        fh.write(f"scene = quick\nprep = {prep}\n")
+    with open(os.path.join(dirpath, "runs.tsv"), "w") as fh:
+        fh.write("# " + "\t".join(COLS) + "\n")
+        for r in rows:
+            fh.write("\t".join(str(r[c]) for c in COLS) + "\n")
+    if quakes is not None:
+        with open(os.path.join(dirpath, "quakes.tsv"), "w") as fh:
+            fh.write("# run\tmodel\tphi\tU\tVc\tevents\tstrain_span\trate_per_strain\t"
+                     "median_rel_drop\tmax_rel_drop\tnoise\tquaking\n")
+            for name, q in quakes.items():
+                fh.write(f"{name}\tSH\t0\t0\t0\t{5 if q else 0}\t1\t5\t0.1\t0.2\t1\t"
+                         f"{'yes' if q else 'no'}\n")
+    return os.path.join(dirpath, "runs.tsv")
+
+
+def _phic_tsv(path, values):
+    with open(path, "w") as fh:
+        fh.write("# model\tmu0\tVc\tlambda_SH\tU\tscene\tN\tconvention\tphi_c\terr\t"
+                 "significance\truns\tprep\tcampaign\tstatus\n")
+        for (model, mu0, vc, u), pc in values.items():
+            fh.write(f"{model}\t{mu0}\t{vc}\t-\t{u}\tquick\t500\tinner\t{pc}\t0.004\t5\t30\t"
+                     "frictionless\tx\tok\n")
+    return str(path)
+
+
+def _collapse_rows(mu0, vc, phic, sh_factor, slope=2.0, rng=None):
+    """Regime A: S = G^slope (x noise); regime B: sigma* = 1e-3 dphi, SH = sh_factor x CH."""
+    rng = rng or np.random.default_rng(1)
+    rows = []
+    for U in (1, 10, 100):
+        for phi in np.round(phic + np.array([-0.04, -0.03, -0.02, 0.01, 0.02, 0.03]), 4):
+            dphi = abs(phi - phic)
+            G = 1e-5 * U * dphi ** (-4 / 3)
+            for model in ("CH", "SH"):
+                if phi < phic:
+                    s = G ** slope * dphi * math.exp(0.02 * rng.standard_normal())
+                else:
+                    s = 1e-3 * dphi * (sh_factor if model == "SH" else 1.0)
+                rows.append(_row(model, float(phi), U, s, vc=vc, mu0=mu0))
+    return rows
+
+
+def test_collapse_slope_flatness_and_departure(tmp_path):
+    rows = _collapse_rows(0.2, 0.06, PHIC, 0.25) + _collapse_rows(0.001, 6e-5, 0.63, 1.0)
+    t = _write(tmp_path / "c", rows)
+    phic = cl.read_phic(_phic_tsv(tmp_path / "phic.tsv", {("CH", 0.2, "inf", 1): PHIC,
+                                                          ("SH", 1, 0.06, 1): PHIC}))
+    data = cl.load_rows([t])
+    pc = cl.pair_collapse(cl.PAIRS[2], data, phic)
+    assert pc.phic == pytest.approx(PHIC) and pc.phic_source == "ours at U = 1"
+    assert pc.col.fit_A.slope == pytest.approx(2.0, abs=0.02)
+    assert pc.col.fit_B.slope == pytest.approx(0.0, abs=1e-6)
+    assert pc.depart == pytest.approx(math.log10(0.25), abs=1e-9) and pc.n_matched == 9
+    c = {x.claim: x for x in cl.collapse_claims(pc)}
+    slope = c["collapse slope A, pair 0.607"]
+    # 2.00 +- ~0.01 against the paper's 1.90 +- 0.07: within 3 combined errors
+    assert slope.verdict == "agrees" and float(slope.ours) == pytest.approx(2.0, abs=0.02)
+    assert c["collapse regime B flat, pair 0.607"].verdict == "agrees"
+    assert c["collapse SH vs CH, pair 0.607"].verdict == "agrees"     # the paper: SH departs
+    # the 0.630 pair: no phi_c of ours, the paper's is used and said; SH on CH: agrees
+    pc630 = cl.pair_collapse(cl.PAIRS[0], data, phic)
+    assert pc630.phic_source == "paper" and pc630.phic == 0.630
+    c630 = {x.claim: x for x in cl.collapse_claims(pc630)}
+    assert c630["collapse SH vs CH, pair 0.630"].verdict == "agrees"
+    assert "phi_c 0.6300 (paper)" in c630["collapse SH vs CH, pair 0.630"].note
+
+
+def test_a_slope_far_from_the_papers_disagrees(tmp_path):
+    rows = _collapse_rows(0.2, 0.06, PHIC, 0.25, slope=1.4)
+    data = cl.load_rows([_write(tmp_path / "c", rows)])
+    c = {x.claim: x for x in cl.collapse_claims(cl.pair_collapse(cl.PAIRS[2], data, {}))}
+    assert c["collapse slope A, pair 0.607"].verdict == "disagrees"
+    # and the pairs without any run are not reached
+    none = cl.collapse_claims(cl.pair_collapse(cl.PAIRS[1], data, {}))
+    assert {x.verdict for x in none} == {"not-reached"}
+
+
+def test_mu_split_and_plateau(tmp_path):
+    rng = np.random.default_rng(3)
+    rows = []
+    for k, I in enumerate(np.geomspace(1.1e-4, 1.1, 25)):
+        for model in ("CH", "SH"):
+            mu = 0.30 if model == "CH" or I > 1e-2 else 0.20
+            rows.append(_row(model, 0.6 + 1e-4 * k, 1, 1e-4, mu=mu + 0.002 * rng.standard_normal(),
+                             I=I, vc=0.06, mu0=0.2))
+            rows.append(_row(model, 0.6 + 1e-4 * k, 1, 1e-4, I=I,
+                             mu=0.125 + 0.002 * rng.standard_normal(), vc=6e-5, mu0=0.001))
+    data = cl.load_rows([_write(tmp_path / "m", rows)])
+    i_split, nb, nsig = cl.mu_split(cl._pair_rows(cl.PAIRS[2], data))
+    assert i_split == pytest.approx(1e-2) and nsig == 4 and nb == 8   # 4 bins below 1e-2
+    c = {x.claim: x for x in cl.mu_claims(data)}
+    assert c["mu_eff SH/CH split, pair 0.607"].verdict == "agrees"    # 1e-2 vs 2e-2
+    assert c["mu_eff plateau, pair 0.630"].verdict == "agrees"
+    assert float(c["mu_eff plateau, pair 0.630"].ours) == pytest.approx(0.125, abs=0.003)
+
+
+def test_state_diagram_trends(tmp_path):
+    rows, quakes = [], {}
+    for U in (1, 100):
+        for vc in (6e-5, 0.06, 6000.0):
+            for phi in (0.58, 0.62, 0.64):
+                r = _row("SH", phi, U, 1e-4, vc=vc)
+                rows.append(r)
+                quakes[r["run"]] = U == 1 and vc == 0.06 and phi > PHIC
+    data = cl.load_rows([_write(tmp_path / "s", rows, quakes)])
+    phic = {("SH", vc, 1.0): (PHIC, 0.004) for vc in (6e-5, 0.06, 6000.0)}
+    c = [x.verdict for x in cl.state_claims(data, phic)]
+    assert c == ["agrees", "agrees", "agrees"]
+    # a quaking run below phi_c breaks the first trend
+    quakes[[r["run"] for r in rows if r["phi"] == 0.58][0]] = True
+    data = cl.load_rows([_write(tmp_path / "s2", rows, quakes)])
+    assert cl.state_claims(data, phic)[0].verdict == "disagrees"
+
+
+def test_own_prep_campaigns_are_left_out(tmp_path):
+    t = _write(tmp_path / "own", _collapse_rows(0.2, 0.06, PHIC, 0.25), prep="own")
+    assert cl.load_rows([t]) == []
+
+
+def test_cli_writes_claims_and_figures(tmp_path):
+    rows = _collapse_rows(0.2, 0.06, PHIC, 0.25)
+    t = _write(tmp_path / "c", rows)
+    ph = _phic_tsv(tmp_path / "phic.tsv", {("CH", 0.2, "inf", 1): PHIC})
+    out, figs = tmp_path / "claims.tsv", tmp_path / "figs"
+    p = cli("claims", t, "--phic", ph, "-o", str(out), "--figures", str(figs))
+    assert p.returncode == 0, p.stderr
+    lines = out.read_text().splitlines()
+    assert lines[0] == "# claim\tpaper\tours\terr\tverdict\tcommand\tnote"
+    verdicts = {ln.split("\t")[0]: ln.split("\t")[4] for ln in lines[1:]}
+    assert verdicts["collapse slope A, pair 0.607"] == "agrees"
+    assert verdicts["time series stress ratio CH/SH"] == "not-reached"
+    assert set(verdicts.values()) <= {"agrees", "disagrees", "not-reached"}
+    for f in ("fig4_collapse.png", "fig5_collapse.png", "fig6_mu_I.png"):
+        assert png_size(figs / f)[0] > 300
+    bad = cli("claims", str(tmp_path / "c" / "campaign.def"), "--phic", ph, check=False)
+    assert bad.returncode == 2 and "claims reads campaign tables" in bad.stderr
