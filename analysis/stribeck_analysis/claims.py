@@ -494,3 +494,43 @@ def write_claims(claims, path, command):
         for c in claims:
             fh.write("\t".join((c.claim, c.paper, c.ours, c.err, c.verdict, command,
                                 c.note)) + "\n")
+
+
+# ---- the volume-fraction convention (issue 12, item 1) -------------------------------------
+
+#: the paper's phi_c of its four CH materials (SCENE.md); mu0 = 0.001 has no error quoted:
+#: the 0.001 of its collapse figure (0.630 +- 0.001) is taken
+PAPER_CH_PHIC = {0.001: (0.632, 0.001), 0.2: (0.607, 0.003), 0.5: (0.586, 0.003),
+                 1.0: (0.585, 0.002)}
+
+
+@dataclass
+class ConventionTest:
+    """chi^2 of our four CH phi_c against the paper's, in one convention at one U."""
+
+    convention: str
+    U: float
+    rows: list           # (mu0, ours, err, paper, paper_err, pull)
+    chi2: float
+    dof: int
+    p: float
+
+
+def convention_test(path, U=1.0, scene="quick"):
+    """One :class:`ConventionTest` per convention from ``campaigns/phic.tsv``: the CH
+    materials of the paper that have a phi_c of ours at speed ``U``; ``chi2`` sums the
+    squared pulls ``(ours - paper)/hypot(err, paper_err)``, ``p`` its upper tail."""
+    from scipy.stats import chi2 as chi2_dist
+    out = []
+    for conv in ("centre", "inner"):
+        ph = read_phic(path, conv, scene)
+        rows = []
+        for mu0, (pv, pe) in PAPER_CH_PHIC.items():
+            k = ("CH", mu0, float(U))
+            if k in ph:
+                v, e = ph[k]
+                rows.append((mu0, v, e, pv, pe, (v - pv) / math.hypot(e, pe)))
+        c2 = float(sum(r[5] ** 2 for r in rows))
+        out.append(ConventionTest(conv, U, rows, c2, len(rows),
+                                  float(chi2_dist.sf(c2, len(rows))) if rows else math.nan))
+    return out

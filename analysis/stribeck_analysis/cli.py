@@ -264,6 +264,24 @@ def cmd_claims(a, tables):
             plots.plot_state_diagram(st, f("fig8_state_diagram.png"))
 
 
+def cmd_convention(a, tables):
+    """Which volume-fraction convention reproduces the paper's four CH phi_c together."""
+    from . import claims as cl
+    res = cl.convention_test(a.runs[0], a.U, a.scene)
+    _table("convention U mu0 phi_c err paper paper_err pull".split(),
+           [(t.convention, t.U) + r for t in res for r in t.rows])
+    _table("convention U materials chi2 p".split(),
+           [(t.convention, t.U, t.dof, t.chi2, t.p) for t in res])
+    ok = [t.convention for t in res if t.dof == 4 and t.p >= 0.01]
+    bad = [t.convention for t in res if t.dof == 4 and t.p < 0.01]
+    if any(t.dof < 4 for t in res):
+        print("# undecided: not all four CH materials have a phi_c at this U")
+    elif len(ok) == 1:
+        print(f"# decided: {ok[0]} (p >= 0.01; {', '.join(bad)} p < 0.01)")
+    else:
+        print(f"# undecided: p >= 0.01 for {ok or 'neither'}")
+
+
 COMMANDS = {
     "summary": (cmd_summary, "per-run time averages with block-averaged errors"),
     "phic": (cmd_phic, "phi_c from the peak of xi_Z(phi), one curve per material/speed"),
@@ -272,6 +290,7 @@ COMMANDS = {
     "quake": (cmd_quake, "quake events, rate, drop sizes and verdict per run"),
     "statediagram": (cmd_statediagram, "phi x slipperiness state diagram per U (SH runs)"),
     "timeseries": (cmd_timeseries, "stress series of runs side by side + mean stresses"),
+    "convention": (cmd_convention, "centre or inner: chi^2 of our four CH phi_c vs the paper's"),
     "claims": (cmd_claims, "the paper's Figs. 4-8 claims from campaign tables (claims.tsv)"),
 }
 
@@ -287,7 +306,9 @@ def build_parser():
         p.add_argument("runs", nargs="+", metavar="RUN",
                        help="run PREFIX (of PREFIX.params/PREFIX.series) or PREFIX.params"
                             + ("; or a campaign table TABLE.tsv" if name == "phic" else "")
-                            if name != "claims" else "campaign table campaigns/NAME/runs.tsv")
+                            if name not in ("claims", "convention") else
+                            "campaign table campaigns/NAME/runs.tsv" if name == "claims" else
+                            "campaigns/phic.tsv (scripts/phic-results)")
         p.add_argument("-o", "--output", metavar="PNG", help="write the figure here")
         p.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
         if name in ("quake", "statediagram", "timeseries"):
@@ -319,6 +340,9 @@ def build_parser():
     sp["claims"].add_argument("--convention", choices=("centre", "inner"), default="inner",
                               help="volume-fraction convention of phi and phi_c (default "
                                    "inner, doc/results.md)")
+    sp["convention"].add_argument("--U", type=float, default=1.0,
+                                  help="driving speed of the phi_c compared (default 1)")
+    sp["convention"].add_argument("--scene", choices=("quick", "paper"), default="quick")
     sp["claims"].add_argument("--scene", choices=("quick", "paper"), default="quick")
     sp["claims"].add_argument("--figures", metavar="DIR", help="write fig4..fig8 PNGs here")
     sp["claims"].add_argument("--bins", type=int, default=5, help="phi bins of Fig. 8")
@@ -338,7 +362,9 @@ def main(argv=None):
     """Entry point; returns the exit status."""
     a = build_parser().parse_args(argv)
     try:
-        if a.command == "claims":
+        if a.command == "convention":
+            COMMANDS[a.command][0](a, a.runs)
+        elif a.command == "claims":
             bad = [t for t in a.runs if not t.endswith(".tsv")]
             if bad:
                 raise ValueError(f"claims reads campaign tables (runs.tsv), not {bad[0]}")

@@ -173,3 +173,32 @@ def test_cli_writes_claims_and_figures(tmp_path):
         assert png_size(figs / f)[0] > 300
     bad = cli("claims", str(tmp_path / "c" / "campaign.def"), "--phic", ph, check=False)
     assert bad.returncode == 2 and "claims reads campaign tables" in bad.stderr
+
+
+def _phic_both(path, centre, inner, U=1):
+    with open(path, "w") as fh:
+        fh.write("# model\tmu0\tVc\tlambda_SH\tU\tscene\tN\tconvention\tphi_c\terr\t"
+                 "significance\truns\tprep\tcampaign\tstatus\n")
+        for conv, vals in (("centre", centre), ("inner", inner)):
+            for mu0, v in vals.items():
+                fh.write(f"CH\t{mu0}\tinf\tinf\t{U}\tquick\t500\t{conv}\t{v}\t0.004\t5\t30\t"
+                         "frictionless\tx\tok\n")
+    return str(path)
+
+
+def test_convention_decided_by_all_four_ch_values(tmp_path):
+    paper = {k: v for k, (v, _) in cl.PAPER_CH_PHIC.items()}
+    inner = {k: v + 0.002 for k, v in paper.items()}
+    centre = {k: v - 0.017 for k, v in paper.items()}
+    t = _phic_both(tmp_path / "phic.tsv", centre, inner)
+    res = {r.convention: r for r in cl.convention_test(t)}
+    # pulls: 0.002/hypot(0.004, paper err) each, and -0.017/... for centre
+    assert res["inner"].dof == 4 and res["inner"].p > 0.5
+    assert res["centre"].chi2 == pytest.approx(sum((0.017 / math.hypot(0.004, e)) ** 2
+                                                   for _, e in cl.PAPER_CH_PHIC.values()))
+    out = cli("convention", t).stdout
+    assert "# decided: inner (p >= 0.01; centre p < 0.01)" in out
+    # three of four: no decision
+    del inner[1.0], centre[1.0]
+    out = cli("convention", _phic_both(tmp_path / "p3.tsv", centre, inner)).stdout
+    assert "# undecided: not all four CH materials" in out
