@@ -459,7 +459,8 @@ def state_claims(rows, phic, convention="inner"):
     for u, rs in sorted(byU.items()):
         slips = sorted({round(math.log10(r["slipperiness"]), 1) for r in rs})
         qs = sorted({round(math.log10(r["slipperiness"]), 1) for r in rs if r["quaking"]})
-        if qs:
+        # only speeds with >= 3 slipperiness columns can show quaking bounded on both sides
+        if qs and len(slips) >= 3:
             inter.append((u, qs[0] > slips[0] and qs[-1] < slips[-1], qs, slips))
     if inter:
         ok = all(i[1] for i in inter)
@@ -470,20 +471,31 @@ def state_claims(rows, phic, convention="inner"):
                    "agrees" if ok else "disagrees", txt)
     else:
         c2 = Claim("state diagram: quaking only at intermediate slipperiness",
-                   "intermediate only", "no quaking run", "-", "not-reached",
-                   "no quaking run at any U")
-    frac = {u: sum(r["quaking"] for r in rs) / len(rs) for u, rs in byU.items()}
-    txt = ", ".join(f"U = {u:g}: {100 * f:.0f} % of {len(byU[u])}" for u, f in sorted(frac.items()))
+                   "intermediate only", "-", "-", "not-reached",
+                   "no speed with quaking runs and >= 3 slipperiness columns")
+    # the quaking fraction of the runs above their phi_c (the region the paper's hatching
+    # covers), per U with >= 3 slipperiness columns
+    frac, nabove = {}, {}
+    for u, rs in byU.items():
+        if len({round(math.log10(r["slipperiness"]), 1) for r in rs}) < 3:
+            continue
+        up = [r for r in rs if (_vc_phic(phic, r["Vc"], r["U"]) or math.inf) < r[key]]
+        if up:
+            frac[u], nabove[u] = sum(r["quaking"] for r in up) / len(up), len(up)
+    txt = ", ".join(f"U = {u:g}: {100 * f:.0f} % of {nabove[u]}" for u, f in sorted(frac.items()))
     us = sorted(frac)
     if len(us) >= 2 and 100 in frac:
         ok = frac[100] == 0 and all(frac[a] >= frac[b] for a, b in zip(us, us[1:]))
         c3 = Claim("state diagram: quaking region narrows with U, gone at U = 100",
                    "narrows 0.01 -> 1 cm/s, none at 100", txt, "-",
-                   "agrees" if ok else "disagrees", "fraction of SH runs that quake, per U")
+                   "agrees" if ok else "disagrees",
+                   "fraction of the SH runs above their phi_c that quake, per U (speeds with "
+                   ">= 3 Vc)")
     else:
         c3 = Claim("state diagram: quaking region narrows with U, gone at U = 100",
                    "narrows 0.01 -> 1 cm/s, none at 100", txt or "-", "-", "not-reached",
-                   "needs SH runs with quake verdicts at U = 100 and one lower U")
+                   "needs SH runs above phi_c with quake verdicts at >= 3 Vc at U = 100 and "
+                   "at a lower U")
     return [c1, c2, c3]
 
 
