@@ -247,6 +247,7 @@ def plot_pair_collapses(pcs, path=None):
     path : str
     """
     fig, axes = _figure(len(pcs))
+    fig.set_size_inches(4.8 * len(pcs), 4.0)
     for ax, pc in zip(axes, pcs):
         col = pc.col
         if col is None:
@@ -274,7 +275,7 @@ def plot_pair_collapses(pcs, path=None):
                title=(f"CH µ0 = {pc.pair.mu0:g} / SH Vc = {pc.pair.vc:g}: "
                       rf"$\phi_c$ = {pc.phic:.3f}" + (" (paper's)" if pc.phic_source == "paper"
                                                      else "")))
-        ax.legend(title="faint: regime B")
+        ax.legend(title=r"faint: regime B ($\phi > \phi_c$)", fontsize=6, title_fontsize=6)
     return _save(fig, path)
 
 
@@ -288,6 +289,7 @@ def plot_mu_pairs(panels, path=None):
         ``model``, ``I``, ``mu_eff``, ``mu_eff_se``).
     """
     fig, axes = _figure(len(panels))
+    fig.set_size_inches(4.4 * len(panels), 3.4)
     for ax, (title, rows, plat) in zip(axes, panels):
         for model in ("CH", "SH"):
             rs = [r for r in rows if r["model"] == model and np.isfinite(r["I"]) and r["I"] > 0]
