@@ -515,6 +515,10 @@ def write_claims(claims, path, command):
 PAPER_CH_PHIC = {0.001: (0.632, 0.001), 0.2: (0.607, 0.003), 0.5: (0.586, 0.003),
                  1.0: (0.585, 0.002)}
 
+#: the paper's phi_c of its SH materials by lambda_SH (SCENE.md; 6e-2: its table cases 1-2)
+PAPER_SH_PHIC = {6e-7: (0.630, 0.001), 6e-4: (0.607, 0.003), 6e-3: (0.586, 0.003),
+                 6e-2: (0.583, 0.0), 60.0: (0.585, 0.002)}
+
 
 @dataclass
 class ConventionTest:

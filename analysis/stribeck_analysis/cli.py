@@ -111,7 +111,11 @@ def cmd_phic(a, runs):
     if a.trend:
         trend = [dict(model=c.key["model"], mu0=c.key["mu0"], lambda_sh=c.lambda_sh,
                       U=c.key["U"], phic=c.phic.value, err=c.phic.err) for c in cs if c.phic]
-        plots.plot_phic_trend(trend, a.trend)
+        paper = None
+        if a.paper:
+            from .claims import PAPER_CH_PHIC, PAPER_SH_PHIC
+            paper = {"CH": PAPER_CH_PHIC, "SH": PAPER_SH_PHIC}
+        plots.plot_phic_trend(trend, a.trend, paper)
 
 
 def cmd_collapse(a, runs):
@@ -333,6 +337,8 @@ def build_parser():
                             help="wanted error of phi_c: print samples per phi needed")
     sp["phic"].add_argument("--trend", metavar="PNG",
                             help="also draw phi_c vs mu0 (CH) and lambda_SH (SH)")
+    sp["phic"].add_argument("--paper", action="store_true",
+                            help="--trend: draw the paper's phi_c beside ours")
     sp["phic"].add_argument("-v", "--verbose", action="store_true",
                             help="print the xi_Z(phi) table of each curve")
     sp["claims"].add_argument("--phic", metavar="TSV", required=True,

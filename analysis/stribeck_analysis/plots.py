@@ -81,7 +81,7 @@ def plot_xi_phic(groups, path=None):
     return _save(fig, path)
 
 
-def plot_phic_trend(rows, path=None):
+def plot_phic_trend(rows, path=None, paper=None):
     """phi_c vs mu0 (CH) and vs lambda_SH (SH), the paper's Fig. 2.
 
     Parameters
@@ -89,6 +89,9 @@ def plot_phic_trend(rows, path=None):
     rows : list of dict
         Keys ``model``, ``mu0``, ``lambda_sh``, ``U``, ``phic``, ``err``.
     path : str
+    paper : dict, optional
+        ``{"CH": {mu0: (phi_c, err)}, "SH": {lambda_SH: (phi_c, err)}}``: the paper's
+        values, drawn as black crosses.
     """
     fig, axes = _figure(2)
     for ax, model, key, xl in ((axes[0], "CH", "mu0", r"Coulomb coefficient $\mu_0$ (–)"),
@@ -100,6 +103,11 @@ def plot_phic_trend(rows, path=None):
             x, y, e = map(np.array, zip(*pts))
             ax.errorbar(x, y, yerr=e, capsize=2, label=f"U = {u:g} cm/s",
                         **_marker(model, "osd^v"[k % 5]))
+        if paper and paper.get(model):
+            pts = sorted(paper[model].items())
+            ax.errorbar([x for x, _ in pts], [v for _, (v, _) in pts],
+                        yerr=[e for _, (_, e) in pts], fmt="kx", capsize=2, label="paper")
+            sel = sel or [None]
         ax.set_xscale("log")
         ax.set(xlabel=xl, ylabel=r"critical volume fraction $\phi_c$ (–)", title=model)
         if sel:
