@@ -55,7 +55,7 @@ def _load(paths, quiet=False, tables=False):
 
 
 def _quake_kw(a):
-    return dict(k=a.k, frac=a.frac, min_events=a.min_events)
+    return dict(k=a.k, frac=a.frac, min_events=a.min_events, asym=a.asym)
 
 
 def cmd_summary(a, runs):
@@ -159,9 +159,9 @@ def cmd_quake(a, runs):
         med = float(np.median(rel)) if len(rel) else "-"
         mx = float(rel.max()) if len(rel) else "-"
         rows.append((r.prefix, r["model"], r["phi"], r["U"], r["Vc"], q.n_events,
-                     q.strain_span, q.rate, med, mx, q.noise, q.quaking))
+                     q.strain_span, q.rate, med, mx, q.noise, q.quaking, q.n_rises))
     _table("run model phi U Vc events strain_span rate_per_strain median_rel_drop "
-           "max_rel_drop noise quaking".split(), rows)
+           "max_rel_drop noise quaking rises".split(), rows)
     if a.output:
         plots.plot_drop_sizes(res, [r.prefix for r in runs], a.output)
 
@@ -325,6 +325,9 @@ def build_parser():
                            help=f"drop >= frac * peak value (default {qk.FRAC:g})")
             p.add_argument("--min-events", type=int, default=qk.MIN_EVENTS,
                            help=f"events for a 'quaking' verdict (default {qk.MIN_EVENTS})")
+            p.add_argument("--asym", type=float, default=qk.ASYM,
+                           help="a 'quaking' verdict needs this many times as many sudden "
+                                f"drops as sudden rises (default {qk.ASYM:g})")
     sp = sub.choices
     sp["phic"].add_argument("--pieces", type=int, default=1,
                             help="xi_Z of a run: mean over its window cut in N pieces "

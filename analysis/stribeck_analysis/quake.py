@@ -16,10 +16,18 @@ The rule, for a series ``y`` sampled in time order:
    (probability ~1e-9 per sample), so white noise, random walks and AR(1) noise give no
    events; the 5 % floor ignores the small rearrangements of a smooth flow (the "occasional
    small drops" of the paper's CH series) however quiet the series is.
-5. *Verdict.* A run quakes when it has at least ``min_events = 3`` events in its window:
-   quaking is a *repeated* stick-slip (the paper's "quasi-periodic growths and sudden
-   drops"), one or two drops can be a single rearrangement, and by point 4 three false
-   events in one window are out of reach of noise.
+5. *Rises.* The same rule applied to ``-y`` counts the sudden *rises* (``n_rises``). A
+   quake is slow build-up and sudden release: its series is asymmetric in time, with
+   sudden drops and no sudden rises. A collisional flow (high inertial number) has a
+   spiky stress, sudden rises (impact bursts) as many as sudden drops or more.
+6. *Verdict.* A run quakes when it has at least ``min_events = 3`` events in its window
+   **and** at least ``asym = 3`` times as many sudden drops as sudden rises: quaking is a
+   *repeated* stick-slip (the paper's "quasi-periodic growths and sudden drops"), one or
+   two drops can be a single rearrangement, and by point 4 three false events in one
+   window are out of reach of noise. Measured on the campaigns (doc/results.md): the SH
+   run of the Fig. 7 pair (U = 0.1 cm/s, I = 1.4e-4) has 34 drops and 0 rises; SH runs at
+   U = 100 cm/s have, below phi_c, 25-51 drops and 41-67 rises, and above it 0-7 drops
+   and 5-19 rises (collisional bursts, which point 5 keeps from counting as quakes).
 
 The event rate is events per unit strain of the analysed series.
 """
@@ -35,6 +43,7 @@ K_NOISE = 10.0
 FRAC = 0.05
 GAP = 2
 MIN_EVENTS = 3
+ASYM = 3.0
 
 
 def step_noise(y):
@@ -71,7 +80,9 @@ class QuakeResult:
     rate : float
         Events per unit strain.
     quaking : bool
-        ``len(events) >= min_events``.
+        ``len(events) >= min_events`` and ``len(events) >= asym * n_rises``.
+    n_rises : int
+        Sudden rises: events of ``-y`` by the same rule.
     """
 
     events: list = field(repr=False)
@@ -80,6 +91,7 @@ class QuakeResult:
     strain_span: float
     rate: float
     quaking: bool
+    n_rises: int = 0
 
     @property
     def n_events(self):
@@ -116,8 +128,20 @@ def _drops(d, noise, c, gap):
     return runs
 
 
+def _events(y, strain, noise, c, k, frac, gap):
+    d = np.diff(y)
+    events = []
+    for first, last in _drops(d - np.median(d), noise, c, gap):
+        peak, trough = first, last + 1
+        size = y[peak] - y[trough]
+        rel = size / abs(y[peak]) if y[peak] != 0 else math.inf
+        if size >= k * noise and rel >= frac:
+            events.append(Event(peak, trough, float(strain[peak]), float(size), float(rel)))
+    return events
+
+
 def detect_quakes(y, strain=None, c=C_STEP, k=K_NOISE, frac=FRAC, gap=GAP,
-                  min_events=MIN_EVENTS):
+                  min_events=MIN_EVENTS, asym=ASYM):
     """Find quake events in a series (rule in the module doc).
 
     Parameters
@@ -126,7 +150,7 @@ def detect_quakes(y, strain=None, c=C_STEP, k=K_NOISE, frac=FRAC, gap=GAP,
         sigma_zz, Z or elastic energy in time order (the sampling window only).
     strain : array_like, optional
         Strain of each sample (for the rate and event positions); default: the index.
-    c, k, frac, gap, min_events : float, float, float, int, int
+    c, k, frac, gap, min_events, asym : float, float, float, int, int, float
         Thresholds of the rule.
 
     Returns
@@ -137,20 +161,15 @@ def detect_quakes(y, strain=None, c=C_STEP, k=K_NOISE, frac=FRAC, gap=GAP,
     strain = np.arange(len(y), dtype=float) if strain is None else np.asarray(strain, float)
     if len(y) < 3:
         raise ValueError(f"need >= 3 samples for quake detection, got {len(y)}")
-    d = np.diff(y)
     noise = step_noise(y)
     scale = np.max(np.abs(y)) if np.any(y) else 1.0
     noise = max(noise, 1e-12 * scale)      # exact ramps have MAD 0
-    events = []
-    for first, last in _drops(d - np.median(d), noise, c, gap):
-        peak, trough = first, last + 1
-        size = y[peak] - y[trough]
-        rel = size / abs(y[peak]) if y[peak] != 0 else math.inf
-        if size >= k * noise and rel >= frac:
-            events.append(Event(peak, trough, float(strain[peak]), float(size), float(rel)))
+    events = _events(y, strain, noise, c, k, frac, gap)
+    rises = len(_events(-y, strain, noise, c, k, frac, gap))
     span = float(strain[-1] - strain[0])
     rate = len(events) / span if span > 0 else math.nan
-    return QuakeResult(events, noise, k * noise, span, rate, len(events) >= min_events)
+    quaking = len(events) >= min_events and len(events) >= asym * rises
+    return QuakeResult(events, noise, k * noise, span, rate, quaking, rises)
 
 
 def run_quakes(run, signal="szz", **kw):

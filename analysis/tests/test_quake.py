@@ -80,3 +80,22 @@ def test_run_quakes_uses_window_only():
 def test_ccdf():
     s, p = ccdf([3.0, 1.0, 2.0, 2.0])
     assert s.tolist() == [1, 2, 2, 3] and p.tolist() == [1.0, 0.75, 0.5, 0.25]
+
+
+def test_collisional_bursts_are_not_quakes():
+    # sudden rises as often as sudden drops (impact bursts of a collisional flow): many
+    # drop events, but no time asymmetry, so no quaking verdict
+    rng = np.random.default_rng(11)
+    y = np.full(1000, 1000.0) + rng.normal(0, 5, 1000)
+    for i in range(40, 1000, 50):
+        y[i:i + 3] += 400.0                 # up in one step, down in one step three later
+    q = detect_quakes(y)
+    assert q.n_events >= 15 and q.n_rises >= 15
+    assert not q.quaking
+    assert detect_quakes(y, asym=0.5).quaking     # without the asymmetry rule it would quake
+
+
+def test_sawtooth_has_no_sudden_rises():
+    y = sawtooth(1000, 8, 800.0, 1200.0) + np.random.default_rng(2).normal(0, 2, 1000)
+    q = detect_quakes(y)
+    assert q.n_events == 8 and q.n_rises == 0 and q.quaking
