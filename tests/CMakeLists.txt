@@ -138,3 +138,6 @@ set_tests_properties(pair_opt_np1 pair_opt_np2 restart_roundtrip_opt_np1 restart
 
 # the campaign runner: definitions, kill and resume, Slurm
 include(${CMAKE_CURRENT_SOURCE_DIR}/campaigns.cmake)
+
+# reliability: ranks and decompositions, the long run shortened, faults (doc/reliability.md)
+include(${CMAKE_CURRENT_SOURCE_DIR}/faults.cmake)
