@@ -8,7 +8,7 @@ export CCACHE_BASEDIR := $(CURDIR)
 export OMPI_ALLOW_RUN_AS_ROOT := 1
 export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM := 1
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench longrun clean
 
 all: build
 
@@ -24,7 +24,7 @@ build: configure
 	cmake --build $(BUILD) -j$(NPROC)
 
 test: build
-	ctest --test-dir $(BUILD) --output-on-failure -j$(NPROC)
+	ctest --test-dir $(BUILD) --output-on-failure -j$(NPROC) -LE long
 	@grep -h '^SKIP: ' $(BUILD)/Testing/Temporary/LastTest.log 2>/dev/null | sed 's/^/make test: skipped test: /' || true
 	@if [ -d analysis/tests ]; then \
 	  cd analysis && $(PYTHON) -m pytest -q; fi
@@ -36,6 +36,14 @@ demo: build
 BENCH ?= full
 bench: build
 	bench/bench.sh $(BUILD) $(BENCH)
+
+# the long checks (doc/reliability.md), not part of `make test`: the ctest tests labelled
+# long (ranks_stats) and a quick-scene SH shear run of 1e6 steps (its 1e5-step version is
+# in make test: ctest -R longrun)
+LONGRUN_STEPS ?= 1000000
+longrun: build
+	nice -n 19 ctest --test-dir $(BUILD) --output-on-failure -L long
+	nice -n 19 tests/longrun.sh $(BUILD) $(LONGRUN_STEPS)
 
 clean:
 	rm -rf $(BUILD)

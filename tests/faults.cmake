@@ -14,4 +14,63 @@ set_tests_properties(ranks_prep PROPERTIES FIXTURES_SETUP ranks_packing)
 set_tests_properties(ranks_exact ranks_roundoff ranks_stats PROPERTIES
   FIXTURES_REQUIRED ranks_packing RUN_SERIAL TRUE)
 set_tests_properties(ranks_prep ranks_exact ranks_roundoff ranks_stats PROPERTIES
-  ENVIRONMENT "${MPI_ENV}" TIMEOUT 900)
+  ENVIRONMENT "${MPI_ENV}" TIMEOUT 1800)
+# the statistical comparison runs 4 ranks on 2 cores for 20000 steps: minutes; label long,
+# run by `make longrun`, not by `make test`
+set_tests_properties(ranks_stats PROPERTIES LABELS long)
+
+# in.shear with restart files: the run is the same digit for digit (the packing of the
+# scene tests); bad input of what it adds
+set(_fl_pack ${CMAKE_CURRENT_BINARY_DIR}/scenes/quick_phi0.63_seed1)
+set(FAULTS_DECKDIR ${CMAKE_CURRENT_BINARY_DIR}/faults_deck)
+file(MAKE_DIRECTORY ${FAULTS_DECKDIR})
+add_test(NAME shear_restart_identical
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shear_restart.sh ${LMP_EXE} ${PLUGIN} ${EXAMPLES} ${_fl_pack}
+  WORKING_DIRECTORY ${FAULTS_DECKDIR})
+set(_fl_lmp ${LMP_EXE} -nocite -log none -in ${EXAMPLES}/shear/in.shear -var plugin ${PLUGIN}
+  -var scene quick)
+set(_fl_shear ${_fl_lmp} -var packing ${_fl_pack})
+add_test(NAME shear_error_resume_word
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "resume maybe: must be yes or no"
+          ${_fl_shear} -var resume maybe WORKING_DIRECTORY ${FAULTS_DECKDIR})
+add_test(NAME shear_error_restart_every
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "restart_every -0.1: must be a strain >= 0"
+          ${_fl_shear} -var restart_every -0.1 WORKING_DIRECTORY ${FAULTS_DECKDIR})
+add_test(NAME shear_error_resume_no_restart
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "resume yes: no restart file none_here.restart"
+          ${_fl_shear} -var resume yes -var out none_here WORKING_DIRECTORY ${FAULTS_DECKDIR})
+add_test(NAME shear_error_resume_tol
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "resume yes with tol 0.05: the state of the stopping rule"
+          ${_fl_shear} -var resume yes -var tol 0.05 -var out rs1 WORKING_DIRECTORY ${FAULTS_DECKDIR})
+add_test(NAME shear_error_no_packing
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "no packing nowhere/p.vars"
+          ${_fl_lmp} -var packing nowhere/p WORKING_DIRECTORY ${FAULTS_DECKDIR})
+set_tests_properties(shear_restart_identical shear_error_resume_word shear_error_restart_every
+  shear_error_resume_no_restart shear_error_no_packing PROPERTIES FIXTURES_REQUIRED scenes_packing)
+set_tests_properties(shear_error_resume_tol PROPERTIES
+  FIXTURES_REQUIRED "scenes_packing;faults_deck" DEPENDS shear_restart_identical)
+set_tests_properties(shear_restart_identical PROPERTIES FIXTURES_SETUP faults_deck)
+
+# the campaign runner: kill and resume from a restart file, read-only and full folders
+# (tmpfs mounts: skipped with the reason where they cannot be made, e.g. not root)
+add_test(NAME faults_campaign_setup
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_faults.sh ${CMAKE_BINARY_DIR} setup)
+set_tests_properties(faults_campaign_setup PROPERTIES FIXTURES_SETUP faults_campaign)
+foreach(c kill readonly fulltable fullwork)
+  add_test(NAME faults_campaign_${c}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_faults.sh ${CMAKE_BINARY_DIR} ${c})
+  set_tests_properties(faults_campaign_${c} PROPERTIES FIXTURES_REQUIRED faults_campaign
+    SKIP_RETURN_CODE 77)
+endforeach()
+set_tests_properties(faults_campaign_setup faults_campaign_kill faults_campaign_readonly
+  faults_campaign_fulltable faults_campaign_fullwork PROPERTIES
+  ENVIRONMENT "${MPI_ENV}" RUN_SERIAL TRUE TIMEOUT 900)
+
+# bad input of the campaign key restart_every
+gs_campaign_error(bad_restart_every "restart_every '-1': must be a strain >= 0"
+  "${_camp_ok}restart_every = -1\nmaterial a = model=ch mu0=0.2\n")
+
+# the long run shortened to 1e5 steps (make longrun: 1e6), on the packing of the scene tests
+add_test(NAME longrun_1e5
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/longrun.sh ${CMAKE_BINARY_DIR} 100000 ${CMAKE_CURRENT_BINARY_DIR}/scenes)
+set_tests_properties(longrun_1e5 PROPERTIES FIXTURES_REQUIRED scenes_packing RUN_SERIAL TRUE TIMEOUT 900)

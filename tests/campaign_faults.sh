@@ -1,0 +1,182 @@
+#!/bin/bash
+# campaign_faults.sh BUILD_DIR CASE      (doc/reliability.md, "Faults and resume")
+# A campaign of two runs (SH and CH, quick scene, phi 0.62, U 100, strain 0.02 + 1.5,
+# restart_every 0.05) run straight through once (case setup, kept in build/tests/faults),
+# then:
+#   kill      the same campaign killed with SIGKILL (runner and lmp) after the SH run wrote
+#             a restart file, and run again: the SH run continues from its restart file (not
+#             from the start): its series before the restart step and its .params are
+#             those of the straight run digit for digit, its row says resumed@STEP and
+#             agrees with the straight run's within 4 combined block errors (Z, szz); the CH
+#             run's row is the straight one's
+#   readonly  the work folder, and then the campaign folder, on a read-only file system: a
+#             clear ERROR, exit status 2, nothing run, runs.tsv as it was
+#   fulltable the campaign folder on a full file system (tmpfs): the pending run runs, its
+#             row cannot be added: a clear ERROR, runs.tsv as it was byte for byte; with
+#             space again the row is added without running again and equals the straight one
+#   fullwork  the work folder on a file system that fills up during the run: a clear ERROR
+#             naming the full file system, runs.tsv as it was; with space again the run ends
+#             (from its restart file if it wrote one) and its row is added
+# The mount cases need root (mount -t tmpfs); without it they exit 77 (skipped).
+set -u
+build=$(cd "$1" && pwd)
+case=$2
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(dirname "$here")
+base=$build/tests/faults
+PYTHON=${PYTHON:-/usr/bin/python3}
+fail() { echo "FAIL: $*"; exit 1; }
+skip() { echo "SKIP: $*"; exit 77; }
+sh=sh_U100_phi0.62_seed1 ch=ch_U100_phi0.62_seed1
+mkdef() {   # mkdef DIR: the campaign definition in DIR/campaign.def
+  mkdir -p "$1"
+  cat > "$1/campaign.def" <<'DEF'
+# tests/campaign_faults.sh: two runs long enough to be killed between restart files
+scene            = quick
+phi              = 0.62
+seeds            = 1
+U                = 100
+strain_transient = 0.02
+strain_sample    = 1.5
+restart_every    = 0.05
+material sh = model=sh mu0=1 vc=0.06
+material ch = model=ch mu0=0.2
+DEF
+}
+camp() { "$top/scripts/campaign" run "$1/campaign.def" --build "$build" --work "$2" --jobs "${3:-1}"; }
+rows_equal() {   # rows_equal TABLE_A TABLE_B RUN: the rows of RUN are identical
+  diff <(grep -P "^$3\t" "$1") <(grep -P "^$3\t" "$2") > /dev/null
+}
+stat_equal() {   # stat_equal TABLE_A TABLE_B RUN: Z and szz within 4 combined block errors
+  "$PYTHON" - "$@" <<'PY'
+import sys, math
+def row(path, name):
+    lines = open(path).read().splitlines()
+    head = lines[0].lstrip("# ").split("\t")
+    for l in lines[1:]:
+        f = l.split("\t")
+        if f[0] == name:
+            return dict(zip(head, f))
+    sys.exit(f"FAIL: no row {name} in {path}")
+a, b = row(sys.argv[1], sys.argv[3]), row(sys.argv[2], sys.argv[3])
+bad = 0
+for q in ("Z", "szz", "sxz"):
+    d = float(b[q]) - float(a[q]); s = math.hypot(float(a[q + "_se"]), float(b[q + "_se"]))
+    print(f"  {q}: straight {float(a[q]):.6g} +- {float(a[q+'_se']):.2g}, resumed {float(b[q]):.6g} +- {float(b[q+'_se']):.2g}: {d/s:+.2f} sigma")
+    bad += abs(d) > 4 * s
+sys.exit(1 if bad else 0)
+PY
+}
+mounted=()
+cleanup() { for m in "${mounted[@]}"; do umount "$m" 2>/dev/null; done; }
+trap cleanup EXIT
+mnt() {   # mnt DIR SIZE [ro]: a tmpfs at DIR (skip the test where it cannot be mounted)
+  mkdir -p "$1"
+  mount -t tmpfs -o "size=$2${3:+,$3}" tmpfs "$1" 2>/dev/null || skip "cannot mount a tmpfs (not root?)"
+  mounted+=("$1")
+}
+
+case "$case" in
+  setup)
+    rm -rf "$base"; mkdef "$base/straight/faults"
+    camp "$base/straight/faults" "$base/work/straight" 2 > "$base/straight.log" 2>&1 \
+      || fail "straight campaign: $(tail -3 "$base/straight.log")"
+    [ "$(grep -vc '^#' "$base/straight/faults/runs.tsv")" -eq 2 ] || fail "straight campaign: not 2 rows"
+    ls "$base/work/straight/$sh".restart "$base/work/straight/$sh".win.* 2>/dev/null && fail "restart files left after the row"
+    echo "ok: straight campaign of 2 runs; its restart files removed once the rows were in" ;;
+  kill)
+    d=$(mktemp -d "$base/kill.XXXXXX"); mkdef "$d/faults"; w=$base/work/$(basename "$d")
+    setsid bash -c "$(declare -f camp); top=$top build=$build; camp $d/faults $w 1" > "$d/killed.log" 2>&1 &
+    pid=$!
+    for i in $(seq 600); do [ -f "$w/$sh.restart" ] && break; sleep 0.1; done
+    [ -f "$w/$sh.restart" ] || { kill -9 -- -"$pid"; fail "no restart file of $sh after 60 s: $(tail -2 "$d/killed.log")"; }
+    sleep 1
+    kill -9 -- -"$pid" 2>/dev/null; wait "$pid" 2>/dev/null; sleep 0.5
+    pgrep -f "$w" > /dev/null && fail "processes of the killed campaign survived"
+    [ -s "$d/faults/runs.tsv" ] && fail "the kill came after a row was written"
+    killed_at=$(grep -vc '^#' "$w/$sh.series")
+    echo "ok: killed with SIGKILL at sample $killed_at of $sh"
+    camp "$d/faults" "$w" 1 > "$d/resumed.log" 2>&1 || fail "resumed campaign: $(tail -3 "$d/resumed.log")"
+    at=$(sed -n "s/^campaign: $sh resumed from its restart file at step \([0-9]*\)$/\1/p" "$d/resumed.log")
+    [ -n "$at" ] && [ "$at" -gt 0 ] || fail "$sh did not resume from a restart file: $(cat "$d/resumed.log")"
+    grep -q "^shear: resuming $sh at step $at of" "$w/log.$sh" || fail "lmp log does not say it resumed at step $at"
+    grep -qP "^$sh\t.*resumed@$at\$" "$d/faults/runs.tsv" || fail "the row of $sh does not say resumed@$at"
+    n=$(awk -v s="$at" '!/^#/ && $1 + 0 < s' "$w/$sh.series" | wc -l)
+    cmp -s <(awk -v s="$at" '!/^#/ && $1 + 0 < s' "$w/$sh.series") \
+           <(awk -v s="$at" '!/^#/ && $1 + 0 < s' "$base/work/straight/$sh.series") \
+      || fail "the series before the restart step $at differs from the straight run's"
+    cmp -s "$w/$sh.params" "$base/work/straight/$sh.params" || fail ".params of the resumed run differs"
+    echo "ok: $sh resumed at step $at (killed at sample $killed_at): its $n samples before step $at and its .params are the straight run's digit for digit"
+    stat_equal "$base/straight/faults/runs.tsv" "$d/faults/runs.tsv" "$sh" || fail "resumed $sh differs from the straight run beyond 4 sigma"
+    echo "ok: the resumed row agrees with the straight one within 4 combined block errors"
+    rows_equal "$base/straight/faults/runs.tsv" "$d/faults/runs.tsv" "$ch" || fail "row of $ch differs from the straight one"
+    echo "ok: the row of $ch (run after the resume, from the start) is the straight one's" ;;
+  readonly)
+    d=$base/ro; rm -rf "$d"; mkdir -p "$d"
+    mnt "$d/mnt" 1m; mkdef "$d/mnt/faults"; mount -o remount,ro "$d/mnt" || skip "cannot remount read-only"
+    out=$("$top/scripts/campaign" run "$d/mnt/faults/campaign.def" --build "$build" --work "$d/mnt/work" 2>&1); rc=$?
+    [ $rc -eq 2 ] && grep -q "campaign: ERROR: work folder $d/mnt/work cannot be made" <<< "$out" \
+      || fail "read-only work folder: status $rc, '$out'"
+    echo "ok: read-only work folder: status 2, '$out'"
+    # the campaign folder read-only, with the straight campaign's table of one row in it
+    umount "$d/mnt"; mounted=(); mnt "$d/mnt" 1m; mkdef "$d/mnt/faults"
+    grep -v "^$ch" "$base/straight/faults/runs.tsv" > "$d/mnt/faults/runs.tsv"
+    cp "$d/mnt/faults/runs.tsv" "$d/runs.before"
+    mount -o remount,ro "$d/mnt" || skip "cannot remount read-only"
+    out=$("$top/scripts/campaign" run "$d/mnt/faults/campaign.def" --build "$build" --work "$d/work" 2>&1); rc=$?
+    [ $rc -eq 2 ] && grep -q "campaign: ERROR: campaign folder (runs.tsv) $d/mnt/faults is not writable (read-only" <<< "$out" \
+      || fail "read-only campaign folder: status $rc, '$out'"
+    ls "$d/work/log."* 2>/dev/null && fail "a run started although its row could not be written"
+    cmp -s "$d/runs.before" "$d/mnt/faults/runs.tsv" || fail "runs.tsv changed"
+    echo "ok: read-only campaign folder: status 2, '$out'; nothing run, runs.tsv as it was" ;;
+  fulltable)
+    d=$base/fulltable; rm -rf "$d"; mkdir -p "$d"
+    mnt "$d/mnt" 64k; mkdef "$d/mnt/faults"
+    grep -v "^$ch" "$base/straight/faults/runs.tsv" > "$d/mnt/faults/runs.tsv"
+    cp "$d/mnt/faults/runs.tsv" "$d/runs.before"
+    # the runner's start-up probe must pass: fill the disk once the run is going
+    ( for i in $(seq 600); do [ -f "$d/work/log.$ch" ] && break; sleep 0.1; done
+      dd if=/dev/zero of="$d/mnt/filler" bs=1k 2>/dev/null; true ) &
+    filler=$!
+    mkdir -p "$d/work"; ln -sfn "$base/work/packings" "$d/packings"
+    out=$("$top/scripts/campaign" run "$d/mnt/faults/campaign.def" --build "$build" --work "$d/work" 2>&1); rc=$?
+    wait $filler
+    [ $rc -ne 0 ] && grep -q "campaign: ERROR: cannot add the row of $ch to $d/mnt/faults/runs.tsv (file system full" <<< "$out" \
+      || fail "full campaign folder: status $rc, '$out'"
+    cmp -s "$d/runs.before" "$d/mnt/faults/runs.tsv" || fail "runs.tsv changed on the full disk"
+    echo "ok: full campaign folder: status $rc, '$(grep ERROR <<< "$out")'; runs.tsv as it was, byte for byte"
+    rm -f "$d/mnt/filler"
+    out=$("$top/scripts/campaign" run "$d/mnt/faults/campaign.def" --build "$build" --work "$d/work" 2>&1) \
+      || fail "with space again: $out"
+    grep -q "$ch had ended before it was stopped: adding its row" <<< "$out" || fail "the run ran again: $out"
+    rows_equal "$base/straight/faults/runs.tsv" "$d/mnt/faults/runs.tsv" "$ch" || fail "the added row differs from the straight one"
+    rows_equal "$base/straight/faults/runs.tsv" "$d/mnt/faults/runs.tsv" "$sh" || fail "the row that was there changed"
+    echo "ok: with space again the row was added without running again, equal to the straight one" ;;
+  fullwork)
+    d=$base/fullwork; rm -rf "$d"; mkdir -p "$d"; mkdef "$d/faults"
+    grep -v "^$ch" "$base/straight/faults/runs.tsv" > "$d/faults/runs.tsv"
+    cp "$d/faults/runs.tsv" "$d/runs.before"
+    mnt "$d/mnt" 8m
+    mkdir -p "$d/mnt/packings"; cp "$base/work/packings/"quick_phi0.62_seed1.{restart,data,vars} "$d/mnt/packings/"
+    # fill the disk once the run has written its first restart file
+    ( for i in $(seq 600); do [ -f "$d/mnt/work/$ch.restart" ] && break; sleep 0.05; done
+      dd if=/dev/zero of="$d/mnt/filler" bs=1k 2>/dev/null; true ) &
+    filler=$!
+    out=$("$top/scripts/campaign" run "$d/faults/campaign.def" --build "$build" --work "$d/mnt/work" 2>&1); rc=$?
+    wait $filler
+    [ $rc -ne 0 ] && grep -q "campaign: ERROR: run $ch failed: the file system of $d/mnt/work is full or not writable (file system full" <<< "$out" \
+      || fail "full work folder: status $rc, '$out'"
+    cmp -s "$d/runs.before" "$d/faults/runs.tsv" || fail "runs.tsv changed"
+    echo "ok: full work folder: status $rc, '$(grep ERROR <<< "$out")'; runs.tsv as it was"
+    rm -f "$d/mnt/filler"
+    out=$("$top/scripts/campaign" run "$d/faults/campaign.def" --build "$build" --work "$d/mnt/work" 2>&1) \
+      || fail "with space again: $out"
+    if grep -q "$ch resumed from its restart file" <<< "$out"; then
+      stat_equal "$base/straight/faults/runs.tsv" "$d/faults/runs.tsv" "$ch" || fail "resumed row beyond 4 sigma"
+      echo "ok: with space again $ch resumed from its restart file: $(grep -o 'at step [0-9]*' <<< "$out")"
+    else
+      rows_equal "$base/straight/faults/runs.tsv" "$d/faults/runs.tsv" "$ch" || fail "the row differs from the straight one"
+      echo "ok: with space again $ch ran from the start (no restart file had been written): row equal to the straight one"
+    fi ;;
+  *) fail "case $case: setup, kill, readonly, fulltable or fullwork" ;;
+esac
