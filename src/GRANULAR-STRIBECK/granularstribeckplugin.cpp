@@ -14,6 +14,7 @@
 #include "compute_dt_granular.h"
 #include "compute_stress_wall.h"
 #include "fix_dt_check.h"
+#include "fix_restart_exact.h"
 #include "pair_gran_hertz_history_stribeck.h"
 #include "pair_gran_hertz_history_stribeck_opt.h"
 
@@ -50,6 +51,11 @@ static Compute *compute_dt_granular_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *fix_dt_check_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixDtCheck(lmp, argc, argv);
+}
+
+static Fix *fix_restart_exact_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixRestartExact(lmp, argc, argv);
 }
 
 static Compute *compute_stress_wall_creator(LAMMPS *lmp, int argc, char **argv)
@@ -107,5 +113,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "dt/check";
   plugin.info = "stops a run whose timestep exceeds the stable limit v0.1";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dt_check_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "restart/exact";
+  plugin.info = "restart files a run continues from digit for digit v0.1";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_restart_exact_creator;
   (*register_plugin)(&plugin, lmp);
 }
