@@ -5,10 +5,9 @@
 # then:
 #   kill      the same campaign killed with SIGKILL (runner and lmp) after the SH run wrote
 #             a restart file, and run again: the SH run continues from its restart file (not
-#             from the start): its series before the restart step and its .params are
-#             those of the straight run digit for digit, its row says resumed@STEP and
-#             agrees with the straight run's within 4 combined block errors (Z, szz); the CH
-#             run's row is the straight one's
+#             from the start), its series and .params are the straight run's byte for byte,
+#             its row too but for the code column, which says resumed@STEP; the CH run's
+#             row is the straight one's
 #   readonly  the work folder, and then the campaign folder, on a read-only file system: a
 #             clear ERROR, exit status 2, nothing run, runs.tsv as it was
 #   fulltable the campaign folder on a full file system (tmpfs): the pending run runs, its
@@ -16,7 +15,8 @@
 #             space again the row is added without running again and equals the straight one
 #   fullwork  the work folder on a file system that fills up during the run: a clear ERROR
 #             naming the full file system, runs.tsv as it was; with space again the run ends
-#             (from its restart file if it wrote one) and its row is added
+#             (from its restart file if it wrote one: then byte for byte as the straight
+#             run) and its row is added
 # The mount cases need root (mount -t tmpfs); without it they exit 77 (skipped).
 set -u
 build=$(cd "$1" && pwd)
@@ -46,6 +46,10 @@ DEF
 camp() { "$top/scripts/campaign" run "$1/campaign.def" --build "$build" --work "$2" --jobs "${3:-1}"; }
 rows_equal() {   # rows_equal TABLE_A TABLE_B RUN: the rows of RUN are identical
   diff <(grep -P "^$3\t" "$1") <(grep -P "^$3\t" "$2") > /dev/null
+}
+data_equal() {   # data_equal TABLE_A TABLE_B RUN: the rows of RUN identical but the code column
+  diff <(grep -P "^$3\t" "$1" | awk -F'\t' -v OFS='\t' '{NF--; print}') \
+       <(grep -P "^$3\t" "$2" | awk -F'\t' -v OFS='\t' '{NF--; print}') > /dev/null
 }
 stat_equal() {   # stat_equal TABLE_A TABLE_B RUN: Z and szz within 4 combined block errors
   "$PYTHON" - "$@" <<'PY'
@@ -82,7 +86,7 @@ case "$case" in
     camp "$base/straight/faults" "$base/work/straight" 2 > "$base/straight.log" 2>&1 \
       || fail "straight campaign: $(tail -3 "$base/straight.log")"
     [ "$(grep -vc '^#' "$base/straight/faults/runs.tsv")" -eq 2 ] || fail "straight campaign: not 2 rows"
-    ls "$base/work/straight/$sh".restart "$base/work/straight/$sh".win.* 2>/dev/null && fail "restart files left after the row"
+    ls "$base/work/straight/$sh".restart "$base/work/straight/$sh".resume 2>/dev/null && fail "restart files left after the row"
     echo "ok: straight campaign of 2 runs; its restart files removed once the rows were in" ;;
   kill)
     d=$(mktemp -d "$base/kill.XXXXXX"); mkdef "$d/faults"; w=$base/work/$(basename "$d")
@@ -101,14 +105,12 @@ case "$case" in
     [ -n "$at" ] && [ "$at" -gt 0 ] || fail "$sh did not resume from a restart file: $(cat "$d/resumed.log")"
     grep -q "^shear: resuming $sh at step $at of" "$w/log.$sh" || fail "lmp log does not say it resumed at step $at"
     grep -qP "^$sh\t.*resumed@$at\$" "$d/faults/runs.tsv" || fail "the row of $sh does not say resumed@$at"
-    n=$(awk -v s="$at" '!/^#/ && $1 + 0 < s' "$w/$sh.series" | wc -l)
-    cmp -s <(awk -v s="$at" '!/^#/ && $1 + 0 < s' "$w/$sh.series") \
-           <(awk -v s="$at" '!/^#/ && $1 + 0 < s' "$base/work/straight/$sh.series") \
-      || fail "the series before the restart step $at differs from the straight run's"
+    grep -q "^fix restart/exact: continuing at step $at with the forces, torques and" "$w/log.$sh" \
+      || fail "fix restart/exact did not take up the state of the restart file"
+    cmp -s "$w/$sh.series" "$base/work/straight/$sh.series" || fail "the series of the resumed run differs from the straight run's"
     cmp -s "$w/$sh.params" "$base/work/straight/$sh.params" || fail ".params of the resumed run differs"
-    echo "ok: $sh resumed at step $at (killed at sample $killed_at): its $n samples before step $at and its .params are the straight run's digit for digit"
-    stat_equal "$base/straight/faults/runs.tsv" "$d/faults/runs.tsv" "$sh" || fail "resumed $sh differs from the straight run beyond 4 sigma"
-    echo "ok: the resumed row agrees with the straight one within 4 combined block errors"
+    data_equal "$base/straight/faults/runs.tsv" "$d/faults/runs.tsv" "$sh" || fail "the row of the resumed run differs from the straight one"
+    echo "ok: $sh resumed at step $at (killed at sample $killed_at): its series ($(grep -vc '^#' "$w/$sh.series") samples), .params and row (but the code column, resumed@$at) are the straight run's byte for byte"
     rows_equal "$base/straight/faults/runs.tsv" "$d/faults/runs.tsv" "$ch" || fail "row of $ch differs from the straight one"
     echo "ok: the row of $ch (run after the resume, from the start) is the straight one's" ;;
   readonly)
@@ -172,8 +174,9 @@ case "$case" in
     out=$("$top/scripts/campaign" run "$d/faults/campaign.def" --build "$build" --work "$d/mnt/work" 2>&1) \
       || fail "with space again: $out"
     if grep -q "$ch resumed from its restart file" <<< "$out"; then
-      stat_equal "$base/straight/faults/runs.tsv" "$d/faults/runs.tsv" "$ch" || fail "resumed row beyond 4 sigma"
-      echo "ok: with space again $ch resumed from its restart file: $(grep -o 'at step [0-9]*' <<< "$out")"
+      data_equal "$base/straight/faults/runs.tsv" "$d/faults/runs.tsv" "$ch" || fail "the resumed row differs from the straight one"
+      cmp -s "$d/mnt/work/$ch.series" "$base/work/straight/$ch.series" || fail "the resumed series differs"
+      echo "ok: with space again $ch resumed from its restart file $(grep -o 'at step [0-9]*' <<< "$out"): series and row (but the code column) the straight run's"
     else
       rows_equal "$base/straight/faults/runs.tsv" "$d/faults/runs.tsv" "$ch" || fail "the row differs from the straight one"
       echo "ok: with space again $ch ran from the start (no restart file had been written): row equal to the straight one"

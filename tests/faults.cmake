@@ -74,3 +74,21 @@ gs_campaign_error(bad_restart_every "restart_every '-1': must be a strain >= 0"
 add_test(NAME longrun_1e5
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/longrun.sh ${CMAKE_BINARY_DIR} 100000 ${CMAKE_CURRENT_BINARY_DIR}/scenes)
 set_tests_properties(longrun_1e5 PROPERTIES FIXTURES_REQUIRED scenes_packing RUN_SERIAL TRUE TIMEOUT 900)
+
+# bad input of fix restart/exact
+set(_rx_deck ${CMAKE_CURRENT_SOURCE_DIR}/faults/in.restart-exact-error)
+foreach(case "every0|0 f.restart|Fix restart/exact every 0: must be >= 1"
+              "nofile|100|Illegal fix restart/exact command: missing argument"
+              "avoid|100 f.restart avoid -1|Fix restart/exact avoid -1: must be >= 0"
+              "nosave|100 f.restart save nowin|Fix restart/exact save: no fix nowin"
+              "keyword|100 f.restart every 5|Unknown fix restart/exact keyword: every")
+  string(REPLACE "|" ";" _c "${case}")
+  list(GET _c 0 _name)
+  list(GET _c 1 _args)
+  list(GET _c 2 _msg)
+  add_test(NAME restart_exact_error_${_name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh "${_msg}"
+            ${LMP_EXE} -nocite -log none -var plugin ${PLUGIN} -var args "${_args}" -in ${_rx_deck}
+    WORKING_DIRECTORY ${FAULTS_DECKDIR})
+  set_tests_properties(restart_exact_error_${_name} PROPERTIES ENVIRONMENT "${MPI_ENV}")
+endforeach()

@@ -9,8 +9,8 @@
 #             stresses, every 20 steps) identical byte for byte
 #   roundoff  SH at vc 0.06, 100 steps: every count within a relative 1e-9 of 1 rank (the
 #             forces are summed in another order on other decompositions: round-off only)
-#   stats     SH at vc 0.06, 30000 steps: the time averages of Z and of the wall stress szz
-#             of every count within 3.5 combined block errors of the 1-rank run
+#   stats     SH at vc 0.06, U 10 cm/s, 20000 steps: the time averages of Z and of the wall
+#             stress szz of every count within 3.5 combined block errors of the 1-rank run
 set -eu
 mode=$1 lmp=$2 plugin=$3 examples=$4
 here=$(cd "$(dirname "$0")" && pwd)
@@ -52,10 +52,10 @@ case "$mode" in
     done ;;
   roundoff|stats)
     rm -f "$mode.list"
-    if [ "$mode" = roundoff ]; then nrun=100 nev=10; else nrun=30000 nev=30; fi
+    if [ "$mode" = roundoff ]; then nrun=100 nev=10 U=1; else nrun=20000 nev=20 U=10; fi
     for c in $cases; do
       np=${c%%:*} grid=${c#*:} t=${mode}_np${np}_$(tr -d ',*' <<< "$grid")
-      run "$np" "$grid" "$t" -var model sh -var vc 0.06 -var nrun $nrun -var nevery $nev
+      run "$np" "$grid" "$t" -var model sh -var vc 0.06 -var nrun $nrun -var nevery $nev -var U $U
       echo "$t $(grid_of "$t" | sed 's/ MPI processor grid//')" >> "$mode.list"
     done
     "$PYTHON" - "$mode" "$here/../analysis" <<'PY'

@@ -32,4 +32,4 @@ if grep -A1 "Unused restart file" rs2.log | grep -q NEIGH_HISTORY; then fail "co
 cmp rs1.series rs2.series || fail "resumed series differs"
 cmp rs1.params rs2.params || fail "resumed params differ"
 [ "$(grep '^summary:' rs1.log)" = "$(grep '^summary:' rs2.log)" ] || fail "resumed summary line differs"
-echo "ok: resumed at step $at of $(grep -c . rs1.series | awk '{print $1}') lines: series, params and summary identical byte for byte"
+echo "ok: resumed at step $at ($(grep -vc '^#' rs1.series) samples in all): series, params and summary identical byte for byte"
