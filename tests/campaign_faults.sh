@@ -11,8 +11,8 @@
 #   readonly  the work folder, and then the campaign folder, on a read-only file system: a
 #             clear ERROR, exit status 2, nothing run, runs.tsv as it was
 #   fulltable the campaign folder on a full file system (tmpfs): the pending run runs, its
-#             row cannot be added: a clear ERROR, runs.tsv as it was byte for byte; with
-#             space again the row is added without running again and equals the straight one
+#             rows cannot be added: a clear ERROR, runs.tsv as it was byte for byte; with
+#             space again the rows are added without running again, equal to the straight one
 #   fullwork  the work folder on a file system that fills up during the run: a clear ERROR
 #             naming the full file system, runs.tsv as it was; with space again the run ends
 #             (from its restart file if it wrote one: then byte for byte as the straight
@@ -143,16 +143,17 @@ case "$case" in
     mkdir -p "$d/work"; ln -sfn "$base/work/packings" "$d/packings"
     out=$("$top/scripts/campaign" run "$d/mnt/faults/campaign.def" --build "$build" --work "$d/work" 2>&1); rc=$?
     wait $filler
-    [ $rc -ne 0 ] && grep -q "campaign: ERROR: cannot add the row of $ch to $d/mnt/faults/runs.tsv (file system full" <<< "$out" \
+    [ $rc -ne 0 ] && grep -Eq "campaign: ERROR: cannot add the (quake )?row of $ch to $d/mnt/faults/(runs|quakes).tsv \(file system full" <<< "$out" \
       || fail "full campaign folder: status $rc, '$out'"
     cmp -s "$d/runs.before" "$d/mnt/faults/runs.tsv" || fail "runs.tsv changed on the full disk"
-    echo "ok: full campaign folder: status $rc, '$(grep ERROR <<< "$out")'; runs.tsv as it was, byte for byte"
+    echo "ok: full campaign folder: status $rc, '$(grep ERROR <<< "$out" | head -1)'; runs.tsv as it was, byte for byte"
     rm -f "$d/mnt/filler"
     out=$("$top/scripts/campaign" run "$d/mnt/faults/campaign.def" --build "$build" --work "$d/work" 2>&1) \
       || fail "with space again: $out"
     grep -q "$ch had ended before it was stopped: adding its row" <<< "$out" || fail "the run ran again: $out"
     rows_equal "$base/straight/faults/runs.tsv" "$d/mnt/faults/runs.tsv" "$ch" || fail "the added row differs from the straight one"
     rows_equal "$base/straight/faults/runs.tsv" "$d/mnt/faults/runs.tsv" "$sh" || fail "the row that was there changed"
+    grep -qP "^$ch\t" "$d/mnt/faults/quakes.tsv" || fail "no quake row of $ch"
     echo "ok: with space again the row was added without running again, equal to the straight one" ;;
   fullwork)
     d=$base/fullwork; rm -rf "$d"; mkdir -p "$d"; mkdef "$d/faults"
