@@ -35,13 +35,15 @@ nice -n 19 "$lmp" "${sh[@]}" -log dry.log -var out dry -var strain_transient 0 -
 nevery=$(sed -n 's/^shear: .* a sample every \([0-9]*\) steps.*/\1/p' dry.log)
 [ -n "$nevery" ] || fail "no 'a sample every' line in dry.log"
 nsamples=$(( (steps + nevery / 2) / nevery ))
-ntr=500   # transient 0.5 strain = 500 samples of dstrain 1e-3
-(( nsamples > ntr + 10 )) || fail "STEPS $steps too few for a transient of $ntr samples of $nevery steps"
+ntr=500   # transient 0.5 strain = 500 samples of dstrain 1e-3 (a fifth of a short run)
+(( nsamples < 2500 )) && ntr=$((nsamples / 5))
+(( ntr >= 10 )) || fail "STEPS $steps too few: $nsamples samples of $nevery steps"
 strain_sample=$(awk -v n=$((nsamples - ntr)) 'BEGIN{printf "%.3f", n*1e-3}')
-echo "longrun: $((nsamples * nevery)) steps ($nevery per sample, strain 0.5 + $strain_sample) in $work"
+strain_transient=$(awk -v n=$ntr 'BEGIN{printf "%.3f", n*1e-3}')
+echo "longrun: $((nsamples * nevery)) steps ($nevery per sample, strain $strain_transient + $strain_sample) in $work"
 rm -f long.series samples.txt
 start=$(date +%s)
-nice -n 19 "$lmp" "${sh[@]}" -log long.log -var out long -var strain_transient 0.5 \
+nice -n 19 "$lmp" "${sh[@]}" -log long.log -var out long -var strain_transient "$strain_transient" \
   -var strain_sample "$strain_sample" &
 pid=$!
 tck=$(getconf CLK_TCK)
