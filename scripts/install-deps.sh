@@ -7,6 +7,8 @@ set -euo pipefail
 
 pkgs=(g++ make cmake ccache git xz-utils dpkg-dev
       libopenmpi-dev openmpi-bin
+      libfftw3-dev                            # KSPACE of the cluster-style LAMMPS (make test-cluster)
+      valgrind                                # make valgrind
       googletest libgtest-dev
       python3 python3-numpy python3-scipy python3-matplotlib python3-pytest
       python3-venv python3-pip python3-setuptools
