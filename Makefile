@@ -8,7 +8,7 @@ export CCACHE_BASEDIR := $(CURDIR)
 export OMPI_ALLOW_RUN_AS_ROOT := 1
 export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM := 1
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench clean test-cluster test-matrix test-asan valgrind
 
 all: build
 
@@ -36,6 +36,41 @@ demo: build
 BENCH ?= full
 bench: build
 	bench/bench.sh $(BUILD) $(BENCH)
+
+# Builds, versions, sanitizers (doc/reliability.md).  Every one has its own build folder
+# (each LAMMPS build in it is cold the first time: 15-40 min on 2 busy cores).
+# NICE=nice -n 19: what the LAMMPS builds and test runs of these targets run under
+NICE ?=
+CLUSTER_BUILD    ?= build-cluster
+CLUSTER_PACKAGES ?= KSPACE,OPENMP,MOLECULE,RIGID
+
+# the suite against a cluster-style LAMMPS (KSPACE with FFTW3, OPENMP, MOLECULE, RIGID)
+test-cluster: deps
+	cmake -S . -B $(CLUSTER_BUILD) -D STOCK_LAMMPS_PACKAGES=$(CLUSTER_PACKAGES) $(CMAKE_ARGS)
+	$(NICE) cmake --build $(CLUSTER_BUILD) -j$(NPROC)
+	$(NICE) ctest --test-dir $(CLUSTER_BUILD) --output-on-failure -j$(NPROC)
+	@grep -h '^SKIP: ' $(CLUSTER_BUILD)/Testing/Temporary/LastTest.log 2>/dev/null | sed 's/^/make test-cluster: skipped test: /' || true
+
+# the suite against each LAMMPS version of MATRIX (build-matrix/VERSION/ each; the primary
+# version reuses $(BUILD)); summary in build-matrix/summary.txt
+MATRIX ?= 20220106.git7586adbb6a+ds1-2 20250204+dfsg.1-2 20260704+dfsg-2
+test-matrix: deps
+	$(NICE) scripts/test-matrix.sh $(MATRIX)
+
+# the suite with the plugin and the test programs built with -fsanitize=address,undefined,
+# against the (unsanitized) LAMMPS of $(BUILD)
+ASAN_BUILD ?= build-asan
+test-asan: build
+	cmake -S . -B $(ASAN_BUILD) -D GRANULAR_STRIBECK_SANITIZE=on \
+	  -D LAMMPS_SOURCE_DIR=$(firstword $(wildcard $(CURDIR)/$(BUILD)/_deps/lammps-*/src)) \
+	  -D LAMMPS_BINARY_DIR=$(CURDIR)/$(BUILD)/_deps/lammps-build $(CMAKE_ARGS)
+	cmake --build $(ASAN_BUILD) -j$(NPROC)
+	$(NICE) ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(NPROC)
+	@grep -h '^SKIP: ' $(ASAN_BUILD)/Testing/Temporary/LastTest.log 2>/dev/null | sed 's/^/make test-asan: skipped test: /' || true
+
+# a short SH shear run (examples/shear/in.shear) under valgrind memcheck
+valgrind: build
+	$(NICE) scripts/valgrind-shear.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD)

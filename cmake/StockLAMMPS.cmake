@@ -3,10 +3,16 @@
 # cmake/get-stock-lammps.sh at configure time; it is built as an ExternalProject with only
 # the packages a granular scene needs.
 #
+# STOCK_LAMMPS_PACKAGES adds further packages: the cluster-style build of `make test-cluster`
+# is KSPACE,OPENMP,MOLECULE,RIGID (KSPACE with FFT=FFTW3, Debian's libfftw3-dev).
+#
 # Sets LAMMPS_SOURCE_DIR and LAMMPS_BINARY_DIR and defines the target `stock_lammps`.
 
 set(STOCK_LAMMPS_VERSION "20250204+dfsg.1-2" CACHE STRING
   "Debian version of the lammps source package to build when LAMMPS_SOURCE_DIR is not given")
+set(STOCK_LAMMPS_PACKAGES "" CACHE STRING
+  "Further packages of the stock LAMMPS besides GRANULAR and PLUGIN, comma- or ;-separated \
+(e.g. KSPACE,OPENMP,MOLECULE,RIGID: the cluster-style build; KSPACE is built with FFT=FFTW3)")
 
 execute_process(
   COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/get-stock-lammps.sh ${STOCK_LAMMPS_VERSION}
@@ -20,6 +26,43 @@ if(NOT _stock_rc EQUAL 0)
 endif()
 
 set(LAMMPS_SOURCE_DIR ${_stock_tree}/src)
+
+# further packages: each must be a package folder of this LAMMPS source
+string(REPLACE "," ";" _extra_pkgs "${STOCK_LAMMPS_PACKAGES}")
+string(REPLACE " " ";" _extra_pkgs "${_extra_pkgs}")
+list(REMOVE_ITEM _extra_pkgs "")
+set(_pkg_args "")
+foreach(_pkg IN LISTS _extra_pkgs)
+  string(TOUPPER "${_pkg}" _pkg)
+  if(NOT _pkg MATCHES "^[A-Z0-9_-]+$" OR NOT IS_DIRECTORY ${_stock_tree}/src/${_pkg})
+    file(GLOB _cands RELATIVE ${_stock_tree}/src LIST_DIRECTORIES true ${_stock_tree}/src/[A-Z]*)
+    set(_all_pkgs "")
+    foreach(_c IN LISTS _cands)
+      if(IS_DIRECTORY ${_stock_tree}/src/${_c} AND _c MATCHES "^[A-Z0-9_-]+$")
+        string(APPEND _all_pkgs " ${_c}")
+      endif()
+    endforeach()
+    message(FATAL_ERROR "STOCK_LAMMPS_PACKAGES: '${_pkg}' is not a package of LAMMPS "
+      "${STOCK_LAMMPS_VERSION}; its packages are:${_all_pkgs}")
+  endif()
+  list(APPEND _pkg_args -DPKG_${_pkg}=on)
+  if(_pkg STREQUAL "KSPACE")
+    # FFTW3 as a cluster has it (LAMMPS would fall back to its own KISS FFT without a word)
+    find_path(_fftw3_h fftw3.h)
+    find_library(_fftw3_lib fftw3)
+    if(NOT _fftw3_h OR NOT _fftw3_lib)
+      message(FATAL_ERROR "STOCK_LAMMPS_PACKAGES has KSPACE, built with FFT=FFTW3, but "
+        "FFTW 3 was not found: install libfftw3-dev (scripts/install-deps.sh)")
+    endif()
+    list(APPEND _pkg_args -DFFT=FFTW3)
+  elseif(_pkg STREQUAL "OPENMP")
+    list(APPEND _pkg_args -DBUILD_OMP=on)
+  endif()
+endforeach()
+if(_extra_pkgs)
+  string(REPLACE ";" " " _msg "${_extra_pkgs}")
+  message(STATUS "Stock LAMMPS ${STOCK_LAMMPS_VERSION}: GRANULAR PLUGIN ${_msg}")
+endif()
 set(LAMMPS_BINARY_DIR ${CMAKE_BINARY_DIR}/_deps/lammps-build)
 
 # CCACHE_PROGRAM: found by the top-level CMakeLists.txt
@@ -39,6 +82,7 @@ ExternalProject_Add(stock_lammps
     -DBUILD_MPI=on
     -DPKG_GRANULAR=on
     -DPKG_PLUGIN=on
+    ${_pkg_args}
     -DLAMMPS_SIZES=${LAMMPS_SIZES}
     ${_launcher}
     # liblammps.so.0 has the soname of Debian's liblammps0: make lmp find this build's
