@@ -1,5 +1,9 @@
 # GRANULAR-STRIBECK tests, run by ctest (make test)
 
+# tests that cannot apply to an older LAMMPS are skipped, with their reason (first: it
+# wraps add_test)
+include(${CMAKE_CURRENT_SOURCE_DIR}/versions.cmake)
+
 find_package(GTest REQUIRED)
 find_program(MPIEXEC_PROGRAM NAMES mpirun mpiexec REQUIRED)
 
@@ -138,3 +142,7 @@ set_tests_properties(pair_opt_np1 pair_opt_np2 restart_roundtrip_opt_np1 restart
 
 # the campaign runner: definitions, kill and resume, Slurm
 include(${CMAKE_CURRENT_SOURCE_DIR}/campaigns.cmake)
+
+# builds of other configurations: -sf omp on a LAMMPS with OPENMP (make test-cluster);
+# the sanitizer build's environment (make test-asan)
+include(${CMAKE_CURRENT_SOURCE_DIR}/builds.cmake)

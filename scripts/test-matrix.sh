@@ -1,0 +1,70 @@
+#!/bin/bash
+# The version matrix: build a stock LAMMPS of each Debian version, the plugin and its
+# tests against it, and run the ctest suite.
+#
+#   scripts/test-matrix.sh [DEBIAN_VERSION...]      (make test-matrix; default: all three)
+#
+# Each version has its own build folder, reused by later runs: build/ (BUILD) for the
+# primary 20250204+dfsg.1-2, build-matrix/VERSION/ for the others (a cold LAMMPS build each,
+# 15-30 min on 2 busy cores).  Writes build-matrix/summary.txt: per version the LAMMPS
+# version, tests run / passed / skipped (with the reasons) / failed, build and test wall
+# time.  Exit status 1 if any version fails to build or has a failing test.
+set -uo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+cd "$top" || exit 1
+primary=20250204+dfsg.1-2
+versions=("$@")
+[ ${#versions[@]} -gt 0 ] || versions=(20220106.git7586adbb6a+ds1-2 20250204+dfsg.1-2 20260704+dfsg-2)
+jobs=${NPROC:-$(nproc 2>/dev/null || echo 2)}
+[ "$jobs" -le 2 ] || jobs=2
+out=build-matrix
+mkdir -p "$out"
+summary=$out/summary.txt
+status=0
+lines=()
+
+for v in "${versions[@]}"; do
+  if [ "$v" = "$primary" ]; then b=${BUILD:-build}; else b=$out/$v; fi
+  log=$out/$v.log
+  echo "test-matrix: lammps $v in $b (log $log)"
+  t0=$(date +%s)
+  if ! { cmake -S . -B "$b" -D STOCK_LAMMPS_VERSION="$v" && cmake --build "$b" -j"$jobs"; } \
+       > "$log" 2>&1; then
+    echo "test-matrix: lammps $v: BUILD FAILED, see $log"
+    lines+=("$v  build FAILED (see $log)")
+    status=1
+    continue
+  fi
+  t1=$(date +%s)
+  ver=$(grep -o 'LAMMPS headers: .*(version [0-9]*)' "$log" | grep -o '[0-9]*)' | tr -d ')' | tail -1)
+  [ -n "$ver" ] || ver=$(grep -o 'version [0-9]\{8\}' "$b/CMakeCache.txt" 2>/dev/null | head -1)
+  junit=$PWD/$out/$v.junit.xml
+  ctest --test-dir "$b" -j"$jobs" --output-on-failure --output-junit "$junit" >> "$log" 2>&1
+  t2=$(date +%s)
+  read -r total failed skipped < <(/usr/bin/python3 - "$junit" <<'EOF'
+import sys, xml.etree.ElementTree as ET
+r = ET.parse(sys.argv[1]).getroot()
+ts = r if r.tag == "testsuite" else r.find("testsuite")
+print(ts.get("tests"), int(ts.get("failures", 0)) + int(ts.get("errors", 0)), ts.get("skipped", 0))
+EOF
+  )
+  passed=$((total - failed - skipped))
+  line="$v  LAMMPS $ver: $total tests, $passed passed, $skipped skipped, $failed failed; build $((t1 - t0)) s, ctest $((t2 - t1)) s"
+  echo "test-matrix: $line"
+  lines+=("$line")
+  # the reasons of the skips: the SKIP: line each skipped test printed
+  while read -r name; do
+    reason=$(awk -v n="$name" '$0 ~ "^[0-9]+/[0-9]+ Test: " n "$" {on=1} on && /^SKIP: /{print; exit}' \
+             "$b/Testing/Temporary/LastTest.log" 2>/dev/null)
+    lines+=("    skipped $name: ${reason#SKIP: }")
+  done < <(grep -o '[0-9]* - [^ ]* (Skipped)' "$log" | awk '{print $3}')
+  while read -r name; do lines+=("    FAILED $name"); done \
+    < <(grep -o '[0-9]* - [^ ]* (Failed\|Timeout\|SEGFAULT\|Subprocess aborted)' "$log" | awk '{print $3}')
+  [ "$failed" -eq 0 ] || status=1
+done
+
+{ echo "# scripts/test-matrix.sh, $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores"
+  printf '%s\n' "${lines[@]}"; } > "$summary"
+echo
+cat "$summary"
+exit $status
