@@ -19,6 +19,8 @@ set(LAMMPS_SOURCE_DIR "" CACHE PATH
 set(LAMMPS_BINARY_DIR "" CACHE PATH
   "build folder of that LAMMPS, holding liblammps.so and lmp (needed for the tests)")
 option(GRANULAR_STRIBECK_TESTS "Build the tests" ON)
+option(GRANULAR_STRIBECK_SANITIZE "Build the plugin and the tests with \
+-fsanitize=address,undefined (LAMMPS stays unsanitized; make test-asan)" OFF)
 
 # integer sizes: must be those of the LAMMPS that loads the plugin (as in LAMMPS'
 # examples/plugins/LAMMPSInterfacePlugin.cmake); default: what LAMMPS_BINARY_DIR was
@@ -63,6 +65,9 @@ else()
   include(StockLAMMPS)
 endif()
 include(LAMMPSHeaders)
+if(GRANULAR_STRIBECK_SANITIZE)
+  include(Sanitize)    # after the stock LAMMPS: its ExternalProject is not sanitized
+endif()
 
 # the plugin: a MODULE whose name ends in plugin.so, so LAMMPS_PLUGIN_PATH finds it
 file(GLOB GS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/GRANULAR-STRIBECK/*.cpp)
