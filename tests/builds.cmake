@@ -7,9 +7,18 @@ add_test(NAME omp_suffix
 set_tests_properties(omp_suffix PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2
   ENVIRONMENT "${MPI_ENV}")
 
+# bad input: a package name that is not one stops the configure, naming it (stock LAMMPS)
+if(STOCK_LAMMPS)
+  get_filename_component(_stock_tree_dir ${LAMMPS_SOURCE_DIR} DIRECTORY)
+  add_test(NAME stock_packages_error
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stock_packages_error.sh ${PROJECT_SOURCE_DIR}
+            ${_stock_tree_dir} ${STOCK_LAMMPS_VERSION})
+endif()
+
 # sanitizer build: every process of every test runs with the sanitizer runtimes preloaded
 # (the unsanitized lmp needs them first to load the sanitized plugin); UBSan stops at the
-# first error (-fno-sanitize-recover), ASan at the first error; leaks: see sanitize.supp
+# first error (-fno-sanitize-recover), ASan at the first error; leak checking is off
+# (Open MPI and LAMMPS keep start-up allocations to the end; make valgrind checks leaks)
 if(GRANULAR_STRIBECK_SANITIZE)
   get_property(_all_tests DIRECTORY PROPERTY TESTS)
   foreach(_t IN LISTS _all_tests)
