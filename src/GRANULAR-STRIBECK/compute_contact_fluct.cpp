@@ -14,6 +14,7 @@
 ------------------------------------------------------------------------- */
 
 #include "compute_contact_fluct.h"
+#include "gs_lammps_compat.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -68,7 +69,8 @@ void ComputeContactFluct::init()
 
   // need an occasional neighbor list
 
-  neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_OCCASIONAL);
+  GSCompat::request_neighbors(neighbor, this, instance_me,
+                              GSCompat::NEIGH_SIZE | GSCompat::NEIGH_OCCASIONAL);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -156,7 +158,7 @@ void ComputeContactFluct::compute_vector()
 
   // communicate ghost atom counts between neighbor procs if necessary
 
-  if (force->newton_pair) comm->reverse_comm(this);
+  if (force->newton_pair) GSCompat::reverse_comm(comm, this);
 
   // reduce over the group: count, sum, sum of squares, rattlers
   // contact numbers are small integers, so these sums are exact

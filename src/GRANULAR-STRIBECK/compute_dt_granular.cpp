@@ -24,6 +24,7 @@
 ------------------------------------------------------------------------- */
 
 #include "compute_dt_granular.h"
+#include "gs_lammps_compat.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -157,7 +158,8 @@ void ComputeDtGranular::init()
                "gran/hertz/history or gran/hertz/history/stribeck, not {}",
                force->pair_style ? force->pair_style : "none");
 
-  neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_OCCASIONAL);
+  GSCompat::request_neighbors(neighbor, this, instance_me,
+                              GSCompat::NEIGH_SIZE | GSCompat::NEIGH_OCCASIONAL);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -314,7 +316,7 @@ void ComputeDtGranular::evaluate()
   if (newton) {
     commbuf = acc;
     commcol = NCOL;
-    comm->reverse_comm(this);
+    GSCompat::reverse_comm(comm, this);
   }
 
   // grain by grain: block Gershgorin bounds of the largest damping rate and squared frequency
@@ -394,7 +396,7 @@ double ComputeDtGranular::power(const std::vector<double> &w)
   double lambda = 0.0;
   for (int it = 0; it < niter; it++) {
     commbuf = uvec;
-    comm->forward_comm(this);
+    GSCompat::forward_comm(comm, this);
 
     for (int i = 0; i < nall; i++) acc[i][0] = acc[i][1] = acc[i][2] = 0.0;
     for (int q = 0; q < ncontact; q++) {
@@ -413,7 +415,7 @@ double ComputeDtGranular::power(const std::vector<double> &w)
     if (newton) {
       commbuf = acc;
       commcol = 3;
-      comm->reverse_comm(this);
+      GSCompat::reverse_comm(comm, this);
     }
 
     double one[3] = {0.0, 0.0, 0.0}, sum[3];

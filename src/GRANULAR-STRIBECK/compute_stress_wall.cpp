@@ -15,6 +15,7 @@
 ------------------------------------------------------------------------- */
 
 #include "compute_stress_wall.h"
+#include "gs_lammps_compat.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -94,11 +95,11 @@ void ComputeStressWall::init()
   // is a copy of it: single() looks up the shear history of I,J in the pair's list, so the
   // pairs must be stored the same way round (gran/hooke alone stores no history)
 
-  int neighflags = NeighConst::REQ_SIZE | NeighConst::REQ_OCCASIONAL;
+  int neighflags = GSCompat::NEIGH_SIZE | GSCompat::NEIGH_OCCASIONAL;
   if (!utils::strmatch(force->pair_style, "^gran/hooke") ||
       utils::strmatch(force->pair_style, "^gran/hooke/history"))
-    neighflags |= NeighConst::REQ_HISTORY;
-  neighbor->add_request(this, neighflags);
+    neighflags |= GSCompat::NEIGH_HISTORY;
+  GSCompat::request_neighbors(neighbor, this, instance_me, neighflags);
 
   // which side of the packing the wall is on: fixed for the whole run
 

@@ -15,6 +15,7 @@
 ------------------------------------------------------------------------- */
 
 #include "fix_dt_check.h"
+#include "gs_lammps_compat.h"
 
 #include "atom.h"
 #include "compute.h"
@@ -80,7 +81,7 @@ int FixDtCheck::setmask()
 
 void FixDtCheck::init()
 {
-  compute = modify->get_compute_by_id(idcompute);
+  compute = GSCompat::compute_by_id(modify, idcompute);
   if (!compute) error->all(FLERR, "Fix dt/check: compute {} does not exist", idcompute);
   if (strcmp(compute->style, "dt/granular") != 0)
     error->all(FLERR, "Fix dt/check: compute {} is of style {}, not dt/granular", idcompute,

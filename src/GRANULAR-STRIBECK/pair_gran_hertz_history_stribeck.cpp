@@ -18,6 +18,7 @@
 ------------------------------------------------------------------------- */
 
 #include "pair_gran_hertz_history_stribeck.h"
+#include "gs_lammps_compat.h"
 
 #include "atom.h"
 #include "comm.h"

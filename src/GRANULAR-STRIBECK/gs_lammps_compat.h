@@ -1,0 +1,96 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   GRANULAR-STRIBECK: what differs between the LAMMPS versions the plugin supports
+   (tested: 29Sep2021 update 2, 4Feb2025, 4Jul2026), in one place.  The 2022 API (new
+   neighbor requests, Comm::forward_comm/reverse_comm(Compute *), utils::missing_cmd_args,
+   Modify::get_compute_by_id) is used from LAMMPS_VERSION_NUMBER 20220623 on; before it,
+   the 29Sep2021 calls that do the same.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_GS_LAMMPS_COMPAT_H
+#define LMP_GS_LAMMPS_COMPAT_H
+
+#include "comm.h"
+#include "compute.h"
+#include "error.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "utils.h"
+
+#if LAMMPS_VERSION_NUMBER >= 20220623
+#define GS_LAMMPS_2022_API 1
+#else
+#include "neigh_request.h"
+#define GS_LAMMPS_2022_API 0
+#endif
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+#if !GS_LAMMPS_2022_API
+namespace utils {
+  // as in LAMMPS 2022 and later, same wording
+  inline void missing_cmd_args(const std::string &file, int line, const std::string &cmd,
+                               Error *error)
+  {
+    if (error) error->all(file, line, "Illegal {} command: missing argument(s)", cmd);
+  }
+}    // namespace utils
+#endif
+
+namespace GSCompat {
+
+  enum { NEIGH_SIZE = 1, NEIGH_OCCASIONAL = 2, NEIGH_HISTORY = 4 };
+
+  // an occasional half neighbor list for a compute (instance: its instance_me)
+  inline void request_neighbors(Neighbor *neighbor, Compute *compute, int instance, int flags)
+  {
+#if GS_LAMMPS_2022_API
+    int req = 0;
+    if (flags & NEIGH_SIZE) req |= NeighConst::REQ_SIZE;
+    if (flags & NEIGH_OCCASIONAL) req |= NeighConst::REQ_OCCASIONAL;
+    if (flags & NEIGH_HISTORY) req |= NeighConst::REQ_HISTORY;
+    neighbor->add_request(compute, req);
+    (void) instance;
+#else
+    int irequest = neighbor->request(compute, instance);
+    neighbor->requests[irequest]->pair = 0;
+    neighbor->requests[irequest]->compute = 1;
+    if (flags & NEIGH_SIZE) neighbor->requests[irequest]->size = 1;
+    if (flags & NEIGH_OCCASIONAL) neighbor->requests[irequest]->occasional = 1;
+    if (flags & NEIGH_HISTORY) neighbor->requests[irequest]->history = 1;
+#endif
+  }
+
+  inline void forward_comm(Comm *comm, Compute *compute)
+  {
+#if GS_LAMMPS_2022_API
+    comm->forward_comm(compute);
+#else
+    comm->forward_comm_compute(compute);
+#endif
+  }
+
+  inline void reverse_comm(Comm *comm, Compute *compute)
+  {
+#if GS_LAMMPS_2022_API
+    comm->reverse_comm(compute);
+#else
+    comm->reverse_comm_compute(compute);
+#endif
+  }
+
+  inline Compute *compute_by_id(Modify *modify, const std::string &id)
+  {
+#if GS_LAMMPS_2022_API
+    return modify->get_compute_by_id(id);
+#else
+    int icompute = modify->find_compute(id);
+    return icompute < 0 ? nullptr : modify->compute[icompute];
+#endif
+  }
+
+}    // namespace GSCompat
+}    // namespace LAMMPS_NS
+
+#endif
