@@ -12,6 +12,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair.h"
+#include "gs_lammps_compat.h"
 
 #include <gtest/gtest.h>
 
@@ -189,7 +190,7 @@ TEST_P(Lattice, StatelessZAndXiFromFixAveTime)
   const double lo = 0.99, hi = 1.01;
   const double s[5][3] = {{lo, lo, lo}, {hi, hi, hi}, {lo, lo, lo}, {lo, hi, hi}, {lo, lo, hi}};
   const double zexp[5] = {6, 0, 6, 2, 4};
-  auto compute = lmp_of(lmp)->modify->get_compute_by_id("fl");
+  auto compute = LAMMPS_NS::GSCompat::compute_by_id(lmp_of(lmp)->modify, "fl");
   ASSERT_NE(compute, nullptr);
   for (int k = 0; k < 5; k++) {
     scale(lmp, s[k][0], s[k][1], s[k][2]);
@@ -199,7 +200,7 @@ TEST_P(Lattice, StatelessZAndXiFromFixAveTime)
     EXPECT_EQ(compute->vector[Z], zexp[k]);
   }
   // mean 18/5, sum of squared deviations 27.2 over the 5 samples of the fix
-  auto fix = lmp_of(lmp)->modify->get_fix_by_id("zt");
+  auto fix = LAMMPS_NS::GSCompat::fix_by_id(lmp_of(lmp)->modify, "zt");
   ASSERT_NE(fix, nullptr);
   const double n = 5, zmean = fix->compute_vector(0), z2mean = fix->compute_vector(1);
   EXPECT_NEAR(zmean, 3.6, 1e-14);
@@ -341,7 +342,7 @@ TEST_P(Column, NormalForcesGivePositivePressureOnBothWalls)
   }
   // the compute's list is a copy of the pair style's (single() finds the same I,J there)
   auto lmpp = lmp_of(lmp);
-  auto compute = lmpp->modify->get_compute_by_id("top");
+  auto compute = LAMMPS_NS::GSCompat::compute_by_id(lmpp->modify, "top");
   int ncopy = 0;
   for (int k = 0; k < lmpp->neighbor->nlist; k++) {
     auto nl = lmpp->neighbor->lists[k];
@@ -413,7 +414,7 @@ TEST(StressWall, SideAutoIsDecidedWhenTheRunIsSetUp)
 
   lmp.command("set atom 1 z 5.495");
   lmp.command("set atom 2 z 4.505");
-  auto compute = lmp_of(lmp)->modify->get_compute_by_id("w");
+  auto compute = LAMMPS_NS::GSCompat::compute_by_id(lmp_of(lmp)->modify, "w");
   ASSERT_NE(compute, nullptr);
   compute->compute_vector();    // same run: n_z = +1 still, F_z reversed
   EXPECT_NEAR(compute->vector[FZ] / fn, -1.0, 1e-12);
@@ -465,7 +466,7 @@ TEST_P(Packing, WallForcesAndContactsAgreeWithStockLammps)
 
   auto t = wall(lmp, "top");
   auto b = wall(lmp, "bot");
-  auto frz = lmp_of(lmp)->modify->get_fix_by_id("frz");
+  auto frz = LAMMPS_NS::GSCompat::fix_by_id(lmp_of(lmp)->modify, "frz");
   ASSERT_NE(frz, nullptr);
   const double fscale = std::fabs(t[FZ]) + std::fabs(b[FZ]);
   for (int k = 0; k < 3; k++)

@@ -2,7 +2,7 @@
    GRANULAR-STRIBECK: what differs between the LAMMPS versions the plugin supports
    (tested: 29Sep2021 update 2, 4Feb2025, 4Jul2026), in one place.  The 2022 API (new
    neighbor requests, Comm::forward_comm/reverse_comm(Compute *), utils::missing_cmd_args,
-   Modify::get_compute_by_id) is used from LAMMPS_VERSION_NUMBER 20220623 on; before it,
+   Modify::get_compute_by_id, get_fix_by_id) is used from LAMMPS_VERSION_NUMBER 20220623 on; before it,
    the 29Sep2021 calls that do the same.
 ------------------------------------------------------------------------- */
 
@@ -12,6 +12,7 @@
 #include "comm.h"
 #include "compute.h"
 #include "error.h"
+#include "fix.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "utils.h"
@@ -87,6 +88,16 @@ namespace GSCompat {
 #else
     int icompute = modify->find_compute(id);
     return icompute < 0 ? nullptr : modify->compute[icompute];
+#endif
+  }
+
+  inline Fix *fix_by_id(Modify *modify, const std::string &id)
+  {
+#if GS_LAMMPS_2022_API
+    return modify->get_fix_by_id(id);
+#else
+    int ifix = modify->find_fix(id);
+    return ifix < 0 ? nullptr : modify->fix[ifix];
 #endif
   }
 
