@@ -59,7 +59,7 @@ EOF
     lines+=("    skipped $name: ${reason#SKIP: }")
   done < <(grep -o '[0-9]* - [^ ]* (Skipped)' "$log" | awk '{print $3}')
   while read -r name; do lines+=("    FAILED $name"); done \
-    < <(grep -o '[0-9]* - [^ ]* (Failed\|Timeout\|SEGFAULT\|Subprocess aborted)' "$log" | awk '{print $3}')
+    < <(awk '/^The following tests FAILED:/ {on = 1; next} on && /^\t/ {print $3, $4, $5; next} {on = 0}' "$log")
   [ "$failed" -eq 0 ] || status=1
 done
 

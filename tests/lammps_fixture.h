@@ -2,6 +2,13 @@
 #ifndef GS_LAMMPS_FIXTURE_H
 #define GS_LAMMPS_FIXTURE_H
 
+#ifndef LAMMPS_LIB_MPI
+#define LAMMPS_LIB_MPI    // lammps_open() with an MPI communicator
+#endif
+#include "library.h"
+
+#include <gtest/gtest.h>
+
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -13,6 +20,14 @@ namespace gstest {
 struct LammpsError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// a test that makes LAMMPS stop with an ERROR needs a LAMMPS built with exceptions (always
+// since 2023; an option before, off in Debian's 29Sep2021): without them the error ends the
+// whole test process
+#define GS_SKIP_WITHOUT_EXCEPTIONS()                                                         \
+  if (!lammps_config_has_exceptions())                                                     \
+  GTEST_SKIP() << "this LAMMPS was built without LAMMPS_EXCEPTIONS: an ERROR would end the " \
+                  "test process"
 
 class LammpsRun {
  public:

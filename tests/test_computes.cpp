@@ -214,6 +214,7 @@ TEST_P(Lattice, StatelessZAndXiFromFixAveTime)
 
 TEST_P(Lattice, EmptyGroupIsAnError)
 {
+  GS_SKIP_WITHOUT_EXCEPTIONS();
   LammpsRun lmp;
   setup(lmp, 1.0);
   lmp.command("group none empty");

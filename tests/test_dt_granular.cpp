@@ -256,6 +256,7 @@ TEST(Integrator, KickDecaysBelowAndGrowsAboveTheLimit)
 
 TEST_P(OneGrain, CheckStopsJustAboveTheLimit)
 {
+  GS_SKIP_WITHOUT_EXCEPTIONS();
   LammpsRun lmp;
   column(lmp, GetParam().pair, GetParam().tail, 0.5);
   const double lim = cscalar(lmp, "p");
@@ -281,6 +282,7 @@ TEST_P(OneGrain, CheckStopsJustAboveTheLimit)
 
 TEST(Check, LostAtomsAreNamed)
 {
+  GS_SKIP_WITHOUT_EXCEPTIONS();
   LammpsRun lmp;
   units_and_box(lmp, "p p f");
   lmp.command("create_atoms 1 single 2.0 2.0 1.0");

@@ -25,6 +25,7 @@ class Errors : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(Errors, StopWithTheMessage)
 {
+  GS_SKIP_WITHOUT_EXCEPTIONS();
   const auto &c = GetParam();
   LammpsRun lmp;
   setup_two_spheres(lmp, c.spheres);

@@ -278,6 +278,7 @@ TEST(Restart, CarriesAllSettings)
 
 TEST(Plugin, RefusesAnotherLammpsVersion)
 {
+  GS_SKIP_WITHOUT_EXCEPTIONS();
   LammpsRun lmp;
   // LAMMPS 2026 keeps the styles of plugins loaded earlier in the process: compare
   const bool before = lammps_has_style(lmp.handle, "pair", "gran/hertz/history/stribeck");

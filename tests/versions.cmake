@@ -10,6 +10,9 @@
 #   examples/shear/in.shear         7Feb2024  the ternary() function of its formulas
 #   examples/regression/in.regression, scripts/campaign: run in.shear, so 7Feb2024
 #   examples/pair/in.stribeck-shear any (29Sep2021 places the grains on lattice sites)
+# and LAMMPS_PLUGIN_PATH auto-loading (plugin_autoload, dropin_pour2d): 4May2022.
+# GoogleTest cases that make LAMMPS stop with an ERROR skip themselves (GTEST_SKIP) on a
+# LAMMPS built without exceptions (GS_SKIP_WITHOUT_EXCEPTIONS in lammps_fixture.h).
 
 set(_in_shear "runs examples/shear/in.shear, which needs LAMMPS 7Feb2024 or newer (ternary() in its formulas)")
 set(_in_prepare "runs examples/prepare/in.prepare, which needs LAMMPS 2Jun2022 or newer (create_atoms random ... overlap)")
@@ -19,6 +22,7 @@ set(GS_VERSION_RULES
   "^extremes_(vc0|vc6e-6|vcinf|mu0|mu10|stiff|U100|tenfold|lost|phi066|precision|maxstrain)$" 20240207 "${_in_shear}"
   "^campaign_(kill_resume|slurm)$" 20240207 "scripts/campaign ${_in_shear}"
   "^(scenes_prepare|scenes_packing_.*|extremes_prepare_phi066)$" 20220602 "${_in_prepare}"
+  "^(plugin_autoload|dropin_pour2d)$" 20220504 "loads the plugin from LAMMPS_PLUGIN_PATH, which LAMMPS reads since 4May2022"
 )
 
 set(_gs_skip_sh ${CMAKE_CURRENT_LIST_DIR}/skip.sh)
