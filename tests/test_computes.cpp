@@ -482,9 +482,15 @@ TEST_P(Packing, WallForcesAndContactsAgreeWithStockLammps)
 
   auto fl = fluct(lmp, "fl");
   auto red = cvec(lmp, "red", 3);
+#if LAMMPS_VERSION_NUMBER >= 20220623
   EXPECT_NEAR(fl[Z], red[0], 1e-12);
   EXPECT_NEAR(fl[SPREAD], std::sqrt(red[1] - red[0] * red[0]), 1e-12);
   EXPECT_NEAR(fl[RATTLERS], red[2], 1e-12);
+#else
+  // stock compute contact/atom of 29Sep2021 counts otherwise (measured on this packing:
+  // mean 6.40 with newton on, 6.44 off, where contact/fluct and later LAMMPS give 6.725
+  // for both): no comparison with it
+#endif
   EXPECT_GT(fl[Z], 4.0);    // a dense packing
   EXPECT_GT(fl[SPREAD], 0.5);
 }

@@ -317,5 +317,11 @@ TEST(Plugin, LoadFailureIsDetected)
   // an existing text file: the dlopen() fails
   expect_failed_load(DECK, "Open of file ");
   // an existing shared library that is not a plugin: LAMMPS' own library
+#if LAMMPS_VERSION_NUMBER >= 20220623
   expect_failed_load(GS_NOT_A_PLUGIN, "Plugin symbol lookup failure in file ");
+#else
+  // LAMMPS 29Sep2021 logs "string pointer is null" instead of its reason here: only the
+  // failed load itself is checked
+  expect_failed_load(GS_NOT_A_PLUGIN, "plugin load ");
+#endif
 }
