@@ -20,6 +20,9 @@ endif()
 # first error (-fno-sanitize-recover), ASan at the first error; leak checking is off
 # (Open MPI and LAMMPS keep start-up allocations to the end; make valgrind checks leaks)
 if(GRANULAR_STRIBECK_SANITIZE)
+  add_test(NAME sanitizer_active
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_active.sh ${PLUGIN}
+            $<TARGET_FILE:test_pair_stribeck> $<TARGET_FILE:test_errors>)
   get_property(_all_tests DIRECTORY PROPERTY TESTS)
   foreach(_t IN LISTS _all_tests)
     set_property(TEST ${_t} APPEND PROPERTY ENVIRONMENT
