@@ -1,5 +1,9 @@
 # GRANULAR-STRIBECK tests, run by ctest (make test)
 
+# tests that cannot apply to an older LAMMPS are skipped, with their reason (first: it
+# wraps add_test)
+include(${CMAKE_CURRENT_SOURCE_DIR}/versions.cmake)
+
 find_package(GTest REQUIRED)
 find_program(MPIEXEC_PROGRAM NAMES mpirun mpiexec REQUIRED)
 
@@ -141,3 +145,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/campaigns.cmake)
 
 # reliability: ranks and decompositions, the long run shortened, faults (doc/reliability.md)
 include(${CMAKE_CURRENT_SOURCE_DIR}/faults.cmake)
+# builds of other configurations: -sf omp on a LAMMPS with OPENMP (make test-cluster);
+# the sanitizer build's environment (make test-asan)
+include(${CMAKE_CURRENT_SOURCE_DIR}/builds.cmake)
