@@ -32,6 +32,7 @@
 ------------------------------------------------------------------------- */
 
 #include "fix_restart_exact.h"
+#include "gs_lammps_compat.h"
 
 #include "atom.h"
 #include "comm.h"
