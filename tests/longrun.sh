@@ -100,8 +100,14 @@ print(f"longrun: CPU time per step: first tenth {c1*1e6:.2f} +- {e1*1e6:.2f} us,
       f"(ratio {c2/c1:.3f}); whole run {t[-1,1]:.0f} s CPU, {wall} s wall")
 # within noise: 15 %, or 4 combined standard errors of the per-sample costs where those are
 # larger (other processes on the cores change the cost per step through the caches)
-lim = max(0.15, 4 * np.hypot(e1 / c1, e2 / c2))
-check(abs(c2 / c1 - 1) < lim, f"per-step cost flat: last/first tenth {c2/c1:.3f} (limit 1 +- {lim:.3f})")
+if not (np.isfinite(c1) and np.isfinite(c2)) and tot < 500000:
+    # a short run (make test's 1e5 steps) on busy cores can leave fewer than 3 CPU samples
+    # in a tenth (the series is written in bursts): its cost is the 1e6-step run's check
+    print(f"skip: per-step cost: fewer than 3 samples in a tenth of a {tot}-step run "
+          "(make longrun measures it)")
+else:
+    lim = max(0.15, 4 * np.hypot(e1 / c1, e2 / c2))
+    check(abs(c2 / c1 - 1) < lim, f"per-step cost flat: last/first tenth {c2/c1:.3f} (limit 1 +- {lim:.3f})")
 r1, r2 = np.median(t[first, 3]), np.median(t[last, 3])
 check(r2 - r1 < max(0.05 * r1, 4096), f"resident memory {r1/1024:.1f} MB in the first tenth, {r2/1024:.1f} MB in the last (max {t[:,3].max()/1024:.1f} MB)")
 Z = s[:, 3]
