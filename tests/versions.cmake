@@ -23,7 +23,6 @@ set(GS_VERSION_RULES
   "^campaign_(kill_resume|slurm)$" 20240207 "scripts/campaign ${_in_shear}"
   "^(scenes_prepare|scenes_packing_.*|extremes_prepare_phi066)$" 20220602 "${_in_prepare}"
   "^(shear_restart_identical|shear_error_.*|faults_campaign_.*|longrun_1e5)$" 20240207 "${_in_shear}"
-  "^restart_exact_error_.*$" 20230328 "fix restart/exact needs the WriteRestart interface of 28Mar2023"
   "^(plugin_autoload|dropin_pour2d)$" 20220504 "loads the plugin from LAMMPS_PLUGIN_PATH, which LAMMPS reads since 4May2022"
 )
 
