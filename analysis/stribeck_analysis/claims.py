@@ -314,17 +314,23 @@ def _pair_rows(pair, rows):
     return [r for r in rows if is_material(r, "CH", pair.mu0) or is_material(r, "SH", pair.vc)]
 
 
+def pair_plateau(pair, rows):
+    """``(plateau, models)``: the low-I plateau of the pair's CH and SH runs together
+    (:func:`stribeck_analysis.rheology.plateau`), None unless both models have runs."""
+    rs = [r for r in _pair_rows(pair, rows) if math.isfinite(r["I"]) and r["I"] > 0]
+    models = {r["model"] for r in rs}
+    if models != {"CH", "SH"}:
+        return None, models
+    return plateau(np.array([r["I"] for r in rs]), np.array([r["mu_eff"] for r in rs]),
+                   np.array([r["mu_eff_se"] for r in rs])), models
+
+
 def mu_claims(rows):
     """The low-I plateau of the 0.630 pair and where SH leaves CH for the 0.607 pair."""
     out = []
     p630, p607 = PAIRS[0], PAIRS[2]
-    r630 = [r for r in _pair_rows(p630, rows) if math.isfinite(r["I"]) and r["I"] > 0]
-    models = {r["model"] for r in r630}
-    if models == {"CH", "SH"}:
-        I = np.array([r["I"] for r in r630])
-        mu = np.array([r["mu_eff"] for r in r630])
-        se = np.array([r["mu_eff_se"] for r in r630])
-        pl = plateau(I, mu, se)
+    pl, models = pair_plateau(p630, rows)
+    if pl is not None:
         out.append(Claim("mu_eff plateau, pair 0.630", f"{PLATEAU_0630}", _f(pl.value, ".4f"),
                          _f(pl.se, ".2g"), _verdict(pl.value, pl.se, PLATEAU_0630),
                          f"weighted mean of {pl.n} runs (CH and SH) with I <= {pl.I_max:.2g}"))

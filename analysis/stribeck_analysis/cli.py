@@ -242,11 +242,7 @@ def cmd_claims(a, tables):
         panels = []
         for p in (cl.PAIRS[0], cl.PAIRS[2]):
             rs = cl._pair_rows(p, rows)
-            plat = None
-            if p is cl.PAIRS[0] and {r["model"] for r in rs} == {"CH", "SH"}:
-                ok = [r for r in rs if np.isfinite(r["I"]) and r["I"] > 0]
-                plat = plateau(np.array([r["I"] for r in ok]), np.array([r["mu_eff"] for r in ok]),
-                               np.array([r["mu_eff_se"] for r in ok]))
+            plat = cl.pair_plateau(p, rows)[0] if p is cl.PAIRS[0] else None
             panels.append((f"CH µ0 = {p.mu0:g} / SH Vc = {p.vc:g} (pair {p.name})", rs, plat))
         plots.plot_mu_pairs(panels, f("fig6_mu_I.png"))
         if runs:
