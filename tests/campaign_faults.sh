@@ -92,14 +92,17 @@ case "$case" in
     d=$(mktemp -d "$base/kill.XXXXXX"); mkdef "$d/faults"; w=$base/work/$(basename "$d")
     setsid bash -c "$(declare -f camp); top=$top build=$build; camp $d/faults $w 1" > "$d/killed.log" 2>&1 &
     pid=$!
-    for i in $(seq 600); do [ -f "$w/$sh.restart" ] && break; sleep 0.1; done
+    # kill at once when the first restart file is there: the run has most of its strain
+    # ahead (a run takes 3 s on a fast machine; a fixed wait let it end before the kill)
+    for i in $(seq 3000); do [ -f "$w/$sh.restart" ] && break; sleep 0.02; done
     [ -f "$w/$sh.restart" ] || { kill -9 -- -"$pid"; fail "no restart file of $sh after 60 s: $(tail -2 "$d/killed.log")"; }
-    sleep 1
     kill -9 -- -"$pid" 2>/dev/null; wait "$pid" 2>/dev/null; sleep 0.5
     pgrep -f "$w" > /dev/null && fail "processes of the killed campaign survived"
     [ -s "$d/faults/runs.tsv" ] && fail "the kill came after a row was written"
     killed_at=$(grep -vc '^#' "$w/$sh.series")
-    echo "ok: killed with SIGKILL at sample $killed_at of $sh"
+    total=$(grep -vc '^#' "$base/work/straight/$sh.series")
+    [ "$killed_at" -lt "$total" ] || fail "$sh had all its $total samples when it was killed (the kill came too late)"
+    echo "ok: killed with SIGKILL at sample $killed_at of $total of $sh"
     camp "$d/faults" "$w" 1 > "$d/resumed.log" 2>&1 || fail "resumed campaign: $(tail -3 "$d/resumed.log")"
     at=$(sed -n "s/^campaign: $sh resumed from its restart file at step \([0-9]*\)$/\1/p" "$d/resumed.log")
     [ -n "$at" ] && [ "$at" -gt 0 ] || fail "$sh did not resume from a restart file: $(cat "$d/resumed.log")"
