@@ -26,6 +26,7 @@ from collections import defaultdict
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.stats import binomtest
 
 from .collapse import collapse
 from .rheology import plateau
@@ -134,6 +135,7 @@ def load_rows(tables, scene="quick"):
             if q is not None:
                 p["quaking"] = q["quaking"] == "yes"
                 p["quake_events"] = int(q["events"])
+                p["quake_span"] = float(q["strain_span"])
             rows.append(p)
     return rows
 
@@ -421,8 +423,42 @@ def series_claims(runs, quakes):
 # ---- Fig. 8: the state diagram -------------------------------------------------------------------
 
 def state_rows(rows):
-    """SH rows with a quake verdict."""
-    return [r for r in rows if r["model"] == "SH" and "quaking" in r]
+    """SH rows with a quake verdict, each with ``beyond_ch`` and ``beyond_ch_p``
+    (:func:`beyond_ch`)."""
+    sr = [r for r in rows if r["model"] == "SH" and "quaking" in r]
+    for r in sr:
+        r["beyond_ch"], r["beyond_ch_p"] = beyond_ch(r, rows)
+    return sr
+
+
+# The quake detector's verdict is absolute: at N = 500 and U = 1 cm/s it finds repeated
+# stick-slip in constant-friction runs too (CH mu0 = 1: 11-18 drops in 0.8 of strain, none
+# rising), which the paper's N = 2000 CH series do not show. The state diagram's question
+# is where *velocity weakening* makes quakes, so a cell of SH counts as quaking when the
+# detector says so **and** it has more drops than the CH limit of its own mu0 (friction
+# that never weakens) at the same U and phi: the exact conditional test of two Poisson
+# counts (the cell's n1 drops over strain s1 against the baseline's n0 over s0: n1 given
+# n1 + n0 is binomial with p = s1/(s1 + s0)), one-sided, at P_BEYOND_CH. The CH limit:
+# the CH runs of that mu0, U and phi in any campaign; where there are none, the SH runs
+# with V_c >= CH_LIMIT_VC * U (their tangential speeds never reach V_c: the same digits
+# as CH, checked at U = 1 for V_c = 60, 600 and 6000).
+P_BEYOND_CH = 0.01
+CH_LIMIT_VC = 1000.0
+
+
+def beyond_ch(r, rows):
+    """(verdict, p) of SH row ``r`` against the CH limit (above); (None, nan) without one."""
+    def same(x):
+        return (x is not r and "quake_events" in x and x["U"] == r["U"]
+                and abs(x["phi"] - r["phi"]) < 1e-9 and x["mu0"] == r["mu0"])
+    base = [x for x in rows if x["model"] == "CH" and same(x)] or \
+        [x for x in rows if x["model"] == "SH" and x["Vc"] >= CH_LIMIT_VC * x["U"] and same(x)]
+    if not base:
+        return None, math.nan
+    n1, s1 = r["quake_events"], r["quake_span"]
+    n0, s0 = sum(x["quake_events"] for x in base), sum(x["quake_span"] for x in base)
+    p = binomtest(n1, n1 + n0, s1 / (s1 + s0), alternative="greater").pvalue if n1 else 1.0
+    return bool(r["quaking"] and p < P_BEYOND_CH), float(p)
 
 
 def _vc_phic(phic, vc, u):
@@ -434,13 +470,21 @@ def _vc_phic(phic, vc, u):
 
 
 def state_claims(rows, phic, convention="inner"):
-    """The three trends of the state diagram from SH runs with a quake verdict."""
-    sr = state_rows(rows)
+    """The three trends of the state diagram from SH runs with a quake verdict, a run
+    counting as quaking when it quakes beyond the CH limit (:func:`beyond_ch`); runs
+    without a CH limit at their U and phi are left out (the notes say how many)."""
+    allsr = state_rows(rows)
+    sr = [dict(r, quaking=r["beyond_ch"]) for r in allsr if r["beyond_ch"] is not None]
+    nabs = sum(r["quaking"] for r in allsr)
+    rule = (f"; quaking = the detector's verdict and more drops than the CH limit "
+            f"(p < {P_BEYOND_CH:g}); {len(allsr) - len(sr)} SH runs without a CH limit left "
+            f"out; by the detector alone {nabs} of {len(allsr)} quake")
     byU = defaultdict(list)
     for r in sr:
         byU[r["U"]].append(r)
     if not sr:
-        na = "no SH run with a quake verdict (quakes.tsv)"
+        na = ("no SH run with a quake verdict (quakes.tsv) and a CH limit" if not allsr else
+              f"none of the {len(allsr)} SH runs with a quake verdict has a CH limit" + rule)
         return [Claim(c, p, "-", "-", "not-reached", na) for c, p in (
             ("state diagram: quaking only above phi_c", "only above phi_c"),
             ("state diagram: quaking only at intermediate slipperiness", "intermediate only"),
@@ -460,11 +504,11 @@ def state_claims(rows, phic, convention="inner"):
                f"{above} of {known} quaking runs above phi_c" if known else f"{nq} quaking runs",
                "-", "not-reached" if not known else ("agrees" if below == 0 else "disagrees"),
                f"{len(sr)} SH runs at U = {', '.join(f'{u:g}' for u in sorted(byU))}; phi_c "
-               "of the run's Vc (ours, phic.tsv)")
+               "of the run's Vc (ours, phic.tsv)" + rule)
     inter = []
     for u, rs in sorted(byU.items()):
-        slips = sorted({round(math.log10(r["slipperiness"]), 1) for r in rs})
-        qs = sorted({round(math.log10(r["slipperiness"]), 1) for r in rs if r["quaking"]})
+        slips = sorted({round(math.log10(r["slipperiness"]), 1) + 0.0 for r in rs})
+        qs = sorted({round(math.log10(r["slipperiness"]), 1) + 0.0 for r in rs if r["quaking"]})
         # only speeds with >= 3 slipperiness columns can show quaking bounded on both sides
         if qs and len(slips) >= 3:
             inter.append((u, qs[0] > slips[0] and qs[-1] < slips[-1], qs, slips))
@@ -474,7 +518,7 @@ def state_claims(rows, phic, convention="inner"):
                         f"{s[0]:g}..{s[-1]:g}" for u, _, q, s in inter)
         c2 = Claim("state diagram: quaking only at intermediate slipperiness",
                    "intermediate only", "yes" if ok else "no", "-",
-                   "agrees" if ok else "disagrees", txt)
+                   "agrees" if ok else "disagrees", txt + rule)
     else:
         c2 = Claim("state diagram: quaking only at intermediate slipperiness",
                    "intermediate only", "-", "-", "not-reached",
@@ -496,7 +540,7 @@ def state_claims(rows, phic, convention="inner"):
                    "narrows 0.01 -> 1 cm/s, none at 100", txt, "-",
                    "agrees" if ok else "disagrees",
                    "fraction of the SH runs above their phi_c that quake, per U (speeds with "
-                   ">= 3 Vc)")
+                   ">= 3 Vc)" + rule)
     else:
         c3 = Claim("state diagram: quaking region narrows with U, gone at U = 100",
                    "narrows 0.01 -> 1 cm/s, none at 100", txt or "-", "-", "not-reached",

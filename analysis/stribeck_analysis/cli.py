@@ -247,7 +247,9 @@ def cmd_claims(a, tables):
         plots.plot_mu_pairs(panels, f("fig6_mu_I.png"))
         if runs:
             plots.plot_timeseries(runs, quakes, f("fig7_timeseries.png"))
-        sr = cl.state_rows(rows)
+        # Fig. 8 marks quaking beyond the CH limit (claims.beyond_ch): runs without one left out
+        sr = [dict(r, quaking=r["beyond_ch"]) for r in cl.state_rows(rows)
+              if r["beyond_ch"] is not None]
         if sr:
             key = "phi" if a.convention == "centre" else "phi_inner"
             prange = (min(r[key] for r in sr), max(r[key] for r in sr))

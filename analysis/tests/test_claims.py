@@ -46,8 +46,9 @@ def _write(dirpath, rows, quakes=None, prep="frictionless"):
         with open(os.path.join(dirpath, "quakes.tsv"), "w") as fh:
             fh.write("# run\tmodel\tphi\tU\tVc\tevents\tstrain_span\trate_per_strain\t"
                      "median_rel_drop\tmax_rel_drop\tnoise\tquaking\n")
-            for name, q in quakes.items():
-                fh.write(f"{name}\tSH\t0\t0\t0\t{5 if q else 0}\t1\t5\t0.1\t0.2\t1\t"
+            for name, q in quakes.items():   # q: the verdict, or (verdict, events)
+                q, n = q if isinstance(q, tuple) else (q, 5 if q else 0)
+                fh.write(f"{name}\tSH\t0\t0\t0\t{n}\t1\t5\t0.1\t0.2\t1\t"
                          f"{'yes' if q else 'no'}\n")
     return os.path.join(dirpath, "runs.tsv")
 
@@ -133,22 +134,65 @@ def test_mu_split_and_plateau(tmp_path):
     assert float(c["mu_eff plateau, pair 0.630"].ours) == pytest.approx(0.125, abs=0.003)
 
 
-def test_state_diagram_trends(tmp_path):
+def _state_rows(quaking, ch_events=3, sh_events=20):
+    """SH cells at U = 1 and 100 x 3 Vc x 3 phi, quaking (sh_events drops) where
+    quaking(U, vc, phi), and the CH mu0 = 1 limit of each U and phi with ch_events drops
+    (its verdict "quaking" when ch_events >= 3: the detector's absolute rule)."""
     rows, quakes = [], {}
     for U in (1, 100):
-        for vc in (6e-5, 0.06, 6000.0):
-            for phi in (0.58, 0.62, 0.64):
+        for phi in (0.58, 0.62, 0.64):
+            r = _row("CH", phi, U, 1e-4, mu0=1.0)
+            rows.append(r)
+            quakes[r["run"]] = (ch_events >= 3, ch_events)
+            for vc in (6e-5, 0.06, 6000.0):
                 r = _row("SH", phi, U, 1e-4, vc=vc)
                 rows.append(r)
-                quakes[r["run"]] = U == 1 and vc == 0.06 and phi > PHIC
+                q = quaking(U, vc, phi)
+                quakes[r["run"]] = (q, sh_events if q else ch_events)
+    return rows, quakes
+
+
+def test_state_diagram_trends(tmp_path):
+    rows, quakes = _state_rows(lambda U, vc, phi: U == 1 and vc == 0.06 and phi > PHIC)
     data = cl.load_rows([_write(tmp_path / "s", rows, quakes)])
     phic = {("SH", vc, 1.0): (PHIC, 0.004) for vc in (6e-5, 0.06, 6000.0)}
     c = [x.verdict for x in cl.state_claims(data, phic)]
     assert c == ["agrees", "agrees", "agrees"]
     # a quaking run below phi_c breaks the first trend
-    quakes[[r["run"] for r in rows if r["phi"] == 0.58][0]] = True
+    quakes[[r["run"] for r in rows if r["phi"] == 0.58 and r["model"] == "SH"][0]] = (True, 20)
     data = cl.load_rows([_write(tmp_path / "s2", rows, quakes)])
     assert cl.state_claims(data, phic)[0].verdict == "disagrees"
+
+
+def test_state_diagram_beyond_ch_limit(tmp_path):
+    # every dense SH cell "quakes" by the detector, but only Vc = 0.06 has more drops than
+    # the CH limit (20 against 12: p = 0.11, not beyond; 40 against 12: p = 7e-6, beyond)
+    rows, quakes = _state_rows(lambda U, vc, phi: U == 1 and phi > PHIC, ch_events=12,
+                               sh_events=12)
+    for r in rows:
+        if r["model"] == "SH" and r["U"] == 1 and r["phi"] > PHIC:
+            quakes[r["run"]] = (True, 40 if r["Vc"] == 0.06 else 20)
+    data = cl.load_rows([_write(tmp_path / "b", rows, quakes)])
+    by = {(r["Vc"], r["phi"], r["U"]): r for r in cl.state_rows(data)}
+    assert by[(0.06, 0.62, 1)]["beyond_ch"] is True
+    assert by[(0.06, 0.62, 1)]["beyond_ch_p"] == pytest.approx(
+        __import__("scipy.stats").stats.binom.sf(39, 52, 0.5))
+    assert by[(6000.0, 0.62, 1)]["beyond_ch"] is False       # 20 against 12
+    assert by[(6e-5, 0.58, 1)]["beyond_ch"] is False          # not quaking, 12 against 12
+    phic = {("SH", vc, 1.0): (PHIC, 0.004) for vc in (6e-5, 0.06, 6000.0)}
+    c = cl.state_claims(data, phic)
+    assert [x.verdict for x in c] == ["agrees", "agrees", "agrees"]
+    assert "by the detector alone 6 of 18 quake" in c[1].note
+    # without CH runs the CH limit is SH at Vc >= 1000 U: Vc = 6000 at U = 1 (its own cell
+    # left out), none at U = 100, whose runs are left out
+    data = cl.load_rows([_write(tmp_path / "nb", [r for r in rows if r["model"] == "SH"],
+                                {k: v for k, v in quakes.items() if not k.startswith("CH")})])
+    by = {(r["Vc"], r["phi"], r["U"]): r for r in cl.state_rows(data)}
+    assert by[(0.06, 0.62, 1)]["beyond_ch"] is True           # 40 against 20
+    assert by[(6e-5, 0.62, 1)]["beyond_ch"] is False          # 20 against 20
+    assert by[(6000.0, 0.62, 1)]["beyond_ch"] is None         # the limit itself
+    assert all(r["beyond_ch"] is None for k, r in by.items() if k[2] == 100)
+    assert "12 SH runs without a CH limit left out" in cl.state_claims(data, phic)[0].note
 
 
 def test_own_prep_campaigns_are_left_out(tmp_path):
