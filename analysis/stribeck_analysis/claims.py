@@ -235,10 +235,13 @@ class PairCollapse:
     n_matched: int
 
 
-def pair_collapse(pair, rows, phic, convention="inner"):
-    """The collapse of a pair from its rows (both models, every U)."""
+def pair_collapse(pair, rows, phic, convention="inner", shift=0.0, speeds=None):
+    """The collapse of a pair from its rows (both models, every U, or the U that
+    ``speeds(U)`` accepts), with its phi_c moved by ``shift`` (:func:`slope_scan`)."""
     pc, pc_err, src = pair_phic(pair, phic, convention)
-    mine = [r for r in rows if is_material(r, "CH", pair.mu0) or is_material(r, "SH", pair.vc)]
+    pc += shift
+    mine = [r for r in rows if (is_material(r, "CH", pair.mu0) or is_material(r, "SH", pair.vc))
+            and (speeds is None or speeds(r["U"]))]
     pts = [p for p in points(mine, convention) if p.sigma_star > 0 and p.sigma_se >= 0]
     col, models, us = None, np.array([]), np.array([])
     keep = [p for p in pts if abs(p.phi - pc) > 1e-9]
@@ -264,18 +267,52 @@ def pair_collapse(pair, rows, phic, convention="inner"):
     return PairCollapse(pair, pc, pc_err, src, pts, col, models, us, depart, depart_se, len(d))
 
 
-def collapse_claims(pc):
-    """Claims of one pair: regime-A slope, regime-B flatness, SH on or off CH's curve."""
+# Which points set the slopes: the collapse again with a subset of the speeds and with
+# phi_c moved by about its error (claims --scan; doc/results.md, Figs. 4-5)
+SCAN_SPEEDS = (("all", None), ("U <= 10", lambda u: u <= 10), ("U >= 10", lambda u: u >= 10))
+SCAN_SHIFTS = (-0.005, 0.0, 0.005)
+
+
+def slope_scan(rows, phic, convention="inner", speeds=SCAN_SPEEDS, shifts=SCAN_SHIFTS):
+    """Rows ``(pair, speeds, shift, phi_c, U list, slope_A, se, n_A, paper, paper_err,
+    pull, slope_B, se_B, n_B)``: the regime-A and B fits of each pair for every speed set
+    and phi_c shift; ``pull`` = (ours - paper) / combined error."""
+    out = []
+    nan = math.nan
+    for pair in PAIRS:
+        for sname, sel in speeds:
+            for sh in shifts:
+                pc = pair_collapse(pair, rows, phic, convention, sh, sel)
+                fa = pc.col.fit_A if pc.col is not None else None
+                fb = pc.col.fit_B if pc.col is not None else None
+                us = ",".join(f"{u:g}" for u in sorted(set(pc.U)))
+                a = (fa.slope, fa.slope_se, fa.n) if fa is not None else (nan, nan, 0)
+                b = (fb.slope, fb.slope_se, fb.n) if fb is not None else (nan, nan, 0)
+                pull = (a[0] - pair.slope) / math.hypot(a[1], pair.slope_err)
+                out.append((pair.name, sname, sh, round(pc.phic, 4), us) + a +
+                           (pair.slope, pair.slope_err, pull) + b)
+    return out
+
+
+def collapse_claims(pc, low=None):
+    """Claims of one pair: regime-A slope, regime-B flatness, SH on or off CH's curve.
+    ``low``: the pair's collapse at U <= 10 only, whose slopes the notes give beside."""
     p, col = pc.pair, pc.col
     out = []
     where = f"pair phi_c {p.name} (Fig. {p.fig}); phi_c {pc.phic:.4f} ({pc.phic_source})"
+
+    def at_low(fit):
+        f = getattr(low.col, fit) if low is not None and low.col is not None else None
+        return (f"; at U <= 10 only: {f.slope:.2f} +- {f.slope_se:.2f} ({f.n} points; claims "
+                "--scan)") if f is not None else ""
     fa = col.fit_A if col is not None else None
     us = sorted(set(pc.U[pc.col.regime == "A"])) if col is not None else []
     if fa is not None and len(us) >= 2:
         out.append(Claim(f"collapse slope A, pair {p.name}", f"{p.slope} +- {p.slope_err}",
                          _f(fa.slope), _f(fa.slope_se, ".2g"),
                          _verdict(fa.slope, fa.slope_se, p.slope, p.slope_err),
-                         f"{where}; {fa.n} points at U = {', '.join(f'{u:g}' for u in us)}"))
+                         f"{where}; {fa.n} points at U = {', '.join(f'{u:g}' for u in us)}"
+                         + at_low("fit_A")))
     else:
         n = int(np.sum(col.regime == "A")) if col is not None else 0
         out.append(Claim(f"collapse slope A, pair {p.name}", f"{p.slope} +- {p.slope_err}",
@@ -291,7 +328,7 @@ def collapse_claims(pc):
                          _f(fb.slope), _f(fb.slope_se, ".2g"),
                          "agrees" if flat else "disagrees",
                          f"{where}; log-log slope of regime B, flat = |slope| <= 0.5 (a "
-                         f"quarter of Bagnold's 2); {fb.n} points"))
+                         f"quarter of Bagnold's 2); {fb.n} points" + at_low("fit_B")))
     else:
         out.append(Claim(f"collapse regime B flat, pair {p.name}", "slope ~ 0 (flat)", "-",
                          "-", "not-reached", f"{where}; regime-B points at < 2 speeds"))

@@ -218,10 +218,15 @@ def cmd_claims(a, tables):
     from . import plots
     rows = cl.load_rows(tables, a.scene)
     phic = cl.read_phic(a.phic, a.convention, a.scene)
+    if a.scan:
+        _table("pair speeds dphi_c phi_c U slope_A se n_A paper paper_err pull slope_B se_B "
+               "n_B".split(), cl.slope_scan(rows, phic, a.convention))
+        return
     out = []
     pcs = [cl.pair_collapse(p, rows, phic, a.convention) for p in cl.PAIRS]
     for pc in pcs:
-        out += cl.collapse_claims(pc)
+        out += cl.collapse_claims(pc, cl.pair_collapse(pc.pair, rows, phic, a.convention,
+                                                       speeds=lambda u: u <= 10))
     out += cl.mu_claims(rows)
     series = sorted(p for t in tables for p in
                     glob.glob(os.path.join(os.path.dirname(os.path.abspath(t)), "series",
@@ -352,6 +357,9 @@ def build_parser():
     sp["convention"].add_argument("--scene", choices=("quick", "paper"), default="quick")
     sp["claims"].add_argument("--scene", choices=("quick", "paper"), default="quick")
     sp["claims"].add_argument("--figures", metavar="DIR", help="write fig4..fig8 PNGs here")
+    sp["claims"].add_argument("--scan", action="store_true",
+                              help="print only the collapse slopes of each pair for subsets "
+                              "of the speeds and phi_c moved by -0.005, 0, +0.005")
     sp["claims"].add_argument("--bins", type=int, default=5, help="phi bins of Fig. 8")
     sp["claims"].add_argument("--command-text", default="scripts/rheology-results",
                               help="the command column of claims.tsv")

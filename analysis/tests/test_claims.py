@@ -105,6 +105,34 @@ def test_collapse_slope_flatness_and_departure(tmp_path):
     assert "phi_c 0.6300 (paper)" in c630["collapse SH vs CH, pair 0.630"].note
 
 
+def test_slope_scan_finds_a_bent_branch(tmp_path):
+    # slope 2 up to U = 10; at U = 100 the stress grows 10x instead of 100x (the
+    # intermediate regime): all speeds give a lower slope, U <= 10 the 2 it was made with
+    rows = _collapse_rows(0.2, 0.06, PHIC, 0.25)
+    for r in rows:
+        if r["U"] == 100 and r["phi"] < PHIC:
+            for k in ("sigma_star", "szz", "szz_se"):
+                r[k] /= 10
+    data = cl.load_rows([_write(tmp_path / "c", rows)])
+    phic = cl.read_phic(_phic_tsv(tmp_path / "phic.tsv", {("CH", 0.2, "inf", 1): PHIC,
+                                                          ("SH", 1, 0.06, 1): PHIC}))
+    scan = {(r[0], r[1], r[2]): r for r in cl.slope_scan(data, phic)}
+    assert len(scan) == len(cl.PAIRS) * 3 * 3
+    low, every = scan[("0.607", "U <= 10", 0.0)], scan[("0.607", "all", 0.0)]
+    assert low[4] == "1,10" and low[5] == pytest.approx(2.0, abs=0.03)
+    assert every[4] == "1,10,100" and every[5] < 1.8
+    assert scan[("0.607", "U >= 10", 0.0)][5] < 1.5
+    # phi_c moved: the rescaled points move, the slope with them
+    assert scan[("0.607", "U <= 10", 0.005)][3] == pytest.approx(PHIC + 0.005)
+    assert scan[("0.607", "U <= 10", 0.005)][5] != pytest.approx(low[5], abs=0.01)
+    # the claim row keeps every speed and gives the U <= 10 slope in its note
+    c = {x.claim: x for x in cl.collapse_claims(
+        cl.pair_collapse(cl.PAIRS[2], data, phic),
+        cl.pair_collapse(cl.PAIRS[2], data, phic, speeds=lambda u: u <= 10))}
+    assert float(c["collapse slope A, pair 0.607"].ours) == pytest.approx(every[5], abs=5e-3)
+    assert f"at U <= 10 only: {low[5]:.2f}" in c["collapse slope A, pair 0.607"].note
+
+
 def test_a_slope_far_from_the_papers_disagrees(tmp_path):
     rows = _collapse_rows(0.2, 0.06, PHIC, 0.25, slope=1.4)
     data = cl.load_rows([_write(tmp_path / "c", rows)])
