@@ -148,6 +148,26 @@ std::vector<std::string> thermo_lines(const std::string &logfile)
   return lines;
 }
 
+AtomState gather_atoms(LammpsRun &lmp)
+{
+  return {lmp.gather3("x"), lmp.gather3("v"), lmp.gather3("f"), lmp.gather3("omega"),
+          lmp.gather3("torque")};
+}
+
+void expect_same_atoms(const AtomState &a, const AtomState &b)
+{
+  ASSERT_EQ(a.x.size(), b.x.size());
+  size_t nx = 0, nf = 0, nt = 0;
+  for (size_t i = 0; i < a.x.size(); i++) {
+    nx += (a.x[i] != b.x[i]) + (a.v[i] != b.v[i]) + (a.omega[i] != b.omega[i]);
+    nf += (a.f[i] != b.f[i]);
+    nt += (a.torque[i] != b.torque[i]);
+  }
+  EXPECT_EQ(nx, 0u) << "positions/velocities/angular velocities differ";
+  EXPECT_EQ(nf, 0u) << "forces differ";
+  EXPECT_EQ(nt, 0u) << "torques differ";
+}
+
 }    // namespace gstest
 
 // gtest main for MPI: every rank runs every test, only rank 0 prints

@@ -53,6 +53,14 @@ class LammpsRun {
   void *handle;
 };
 
+// the per-atom state of a run (gather3 of x, v, f, omega, torque), ordered by atom ID
+struct AtomState {
+  std::vector<double> x, v, f, omega, torque;
+};
+AtomState gather_atoms(LammpsRun &lmp);
+// a and b the same to the last bit: counts of differing components, as gtest failures
+void expect_same_atoms(const AtomState &a, const AtomState &b);
+
 // two spheres in a 10 cm cubic box, cgs units, their centres `distance` apart along
 // `axis` around the box centre (5, 5, 5): atom 1 below, atom 2 above; groups lower (atom 1)
 // and upper (atom 2); atom_modify map array; both at rest

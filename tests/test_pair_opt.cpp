@@ -26,10 +26,9 @@ static std::string pair_style_of(LammpsRun &lmp)
   return ((LAMMPS_NS::LAMMPS *) lmp.handle)->force->pair_style;
 }
 
-struct RunResult {
+struct RunResult : AtomState {
   std::string style;
   std::vector<std::string> thermo;
-  std::vector<double> x, v, f, omega, torque;
   double pe = 0.0, press = 0.0, pxz = 0.0, pzz = 0.0;
 };
 
@@ -50,11 +49,7 @@ static RunResult run_packing(const std::string &tag, bool opt,
     lmp.file(DECK, all);
     if (!extra.empty()) lmp.command(extra);
     res.style = pair_style_of(lmp);
-    res.x = lmp.gather3("x");
-    res.v = lmp.gather3("v");
-    res.f = lmp.gather3("f");
-    res.omega = lmp.gather3("omega");
-    res.torque = lmp.gather3("torque");
+    static_cast<AtomState &>(res) = gather_atoms(lmp);
     lmp.command("thermo_style custom step pe press pxz pzz");
     lmp.command("run 0");
     res.pe = lmp.thermo("pe");
@@ -68,16 +63,7 @@ static RunResult run_packing(const std::string &tag, bool opt,
 
 static void expect_identical(const RunResult &a, const RunResult &b)
 {
-  ASSERT_EQ(a.x.size(), b.x.size());
-  size_t nx = 0, nf = 0, nt = 0;
-  for (size_t i = 0; i < a.x.size(); i++) {
-    nx += (a.x[i] != b.x[i]) + (a.v[i] != b.v[i]) + (a.omega[i] != b.omega[i]);
-    nf += (a.f[i] != b.f[i]);
-    nt += (a.torque[i] != b.torque[i]);
-  }
-  EXPECT_EQ(nx, 0u) << "positions/velocities/angular velocities differ";
-  EXPECT_EQ(nf, 0u) << "forces differ";
-  EXPECT_EQ(nt, 0u) << "torques differ";
+  expect_same_atoms(a, b);
   EXPECT_EQ(a.pe, b.pe);
   EXPECT_EQ(a.press, b.press);
   EXPECT_EQ(a.pxz, b.pxz);

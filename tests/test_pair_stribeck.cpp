@@ -160,9 +160,8 @@ TEST_F(SlidingContact, ExtractAndSettings)
 // ---------------------------------------------------------------------------------------
 // a dense packing compressed between walls of grains, then sheared (examples/pair)
 
-struct RunResult {
+struct RunResult : AtomState {
   std::vector<std::string> thermo;
-  std::vector<double> x, v, f, omega, torque;
   double virial[6];    // the pair style's global virial on the last step, summed over ranks
 };
 
@@ -175,11 +174,7 @@ static RunResult run_packing(const std::string &tag, const std::string &model, c
     LammpsRun lmp(log);
     lmp.file(DECK, {{"model", model}, {"vc", vc}, {"newton", newton}, {"plugin", GS_PLUGIN},
                     {"nshear", std::to_string(nshear)}});
-    res.x = lmp.gather3("x");
-    res.v = lmp.gather3("v");
-    res.f = lmp.gather3("f");
-    res.omega = lmp.gather3("omega");
-    res.torque = lmp.gather3("torque");
+    static_cast<AtomState &>(res) = gather_atoms(lmp);
     // the last step of a run is a thermo step: the pair style tallied its virial there
     auto pair = ((LAMMPS_NS::LAMMPS *) lmp.handle)->force->pair;
     MPI_Allreduce(pair->virial, res.virial, 6, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
@@ -190,16 +185,7 @@ static RunResult run_packing(const std::string &tag, const std::string &model, c
 
 static void expect_identical(const RunResult &a, const RunResult &b)
 {
-  ASSERT_EQ(a.x.size(), b.x.size());
-  size_t nx = 0, nf = 0, nt = 0;
-  for (size_t i = 0; i < a.x.size(); i++) {
-    nx += (a.x[i] != b.x[i]) + (a.v[i] != b.v[i]) + (a.omega[i] != b.omega[i]);
-    nf += (a.f[i] != b.f[i]);
-    nt += (a.torque[i] != b.torque[i]);
-  }
-  EXPECT_EQ(nx, 0u) << "positions/velocities differ";
-  EXPECT_EQ(nf, 0u) << "forces differ";
-  EXPECT_EQ(nt, 0u) << "torques differ";
+  expect_same_atoms(a, b);
   for (int k = 0; k < 6; k++) EXPECT_EQ(a.virial[k], b.virial[k]) << "virial component " << k;
 }
 
