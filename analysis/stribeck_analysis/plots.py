@@ -148,17 +148,23 @@ def plot_collapse(col, models, path=None, title=""):
 def plot_mu_I(I, mu, mu_se, models, plat, path=None, title=""):
     """mu_eff(I) with the low-I plateau (the paper's Fig. 6)."""
     fig, (ax,) = _figure()
-    models = np.asarray(models)
+    _mu_panel(ax, I, mu, mu_se, models, plat, title,
+              plat and f"plateau {plat.value:.4f} ± {plat.se:.2g} (I ≤ {plat.I_max:.1e})")
+    return _save(fig, path)
+
+
+def _mu_panel(ax, I, mu, mu_se, models, plat, title, plat_label):
+    """One mu_eff(I) panel: CH and SH with error bars, the plateau as a dashed line."""
+    I, mu, mu_se = (np.asarray(a, float) for a in (I, mu, mu_se))
+    models = np.asarray(models, str)
     for model in ("CH", "SH"):
-        m = models == model
+        m = (models == model) & np.isfinite(I) & (I > 0)
         if m.any():
             ax.errorbar(I[m], mu[m], yerr=mu_se[m], capsize=2, label=model, **_marker(model))
     if plat is not None:
-        ax.axhline(plat.value, color="k", ls="--", lw=1,
-                   label=f"plateau {plat.value:.4f} ± {plat.se:.2g} (I ≤ {plat.I_max:.1e})")
+        ax.axhline(plat.value, color="k", ls="--", lw=1, label=plat_label)
     ax.set(xscale="log", xlabel=L_I, ylabel=L_MU, title=title)
     ax.legend()
-    return _save(fig, path)
 
 
 def plot_timeseries(runs, quakes, path=None):
@@ -299,15 +305,7 @@ def plot_mu_pairs(panels, path=None):
     fig, axes = _figure(len(panels))
     fig.set_size_inches(4.4 * len(panels), 3.4)
     for ax, (title, rows, plat) in zip(axes, panels):
-        for model in ("CH", "SH"):
-            rs = [r for r in rows if r["model"] == model and np.isfinite(r["I"]) and r["I"] > 0]
-            if rs:
-                ax.errorbar([r["I"] for r in rs], [r["mu_eff"] for r in rs],
-                            yerr=[r["mu_eff_se"] for r in rs], capsize=2, label=model,
-                            **_marker(model))
-        if plat is not None:
-            ax.axhline(plat.value, color="k", ls="--", lw=1,
-                       label=f"plateau {plat.value:.3f} ± {plat.se:.2g}")
-        ax.set(xscale="log", xlabel=L_I, ylabel=L_MU, title=title)
-        ax.legend()
+        _mu_panel(ax, [r["I"] for r in rows], [r["mu_eff"] for r in rows],
+                  [r["mu_eff_se"] for r in rows], [r["model"] for r in rows], plat, title,
+                  plat and f"plateau {plat.value:.3f} ± {plat.se:.2g}")
     return _save(fig, path)
