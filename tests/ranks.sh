@@ -17,8 +17,9 @@ here=$(cd "$(dirname "$0")" && pwd)
 PYTHON=${PYTHON:-/usr/bin/python3}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 fail() { echo "FAIL: $*"; exit 1; }
-# cases: NP:PX,PY,PZ (* = LAMMPS' own grid)
-cases="1:*,*,* 2:*,*,* 3:*,*,* 4:4,1,1 4:2,2,1"
+# cases: NP:PX,PY,PZ (* = LAMMPS' own grid); RANKS_CASES="1:*,*,* 4:2,2,1" runs a subset
+# (the first case is the reference of roundoff and stats)
+cases=${RANKS_CASES:-"1:*,*,* 2:*,*,* 3:*,*,* 4:4,1,1 4:2,2,1"}
 run() {   # run NP PX,PY,PZ TAG ARGS...: in.ranks-case on NP ranks
   local np=$1 grid=$2 tag=$3; shift 3
   local px py pz; IFS=, read -r px py pz <<< "$grid"
