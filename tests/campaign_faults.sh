@@ -146,7 +146,8 @@ case "$case" in
     mkdir -p "$d/work"; ln -sfn "$base/work/packings" "$d/packings"
     out=$("$top/scripts/campaign" run "$d/mnt/faults/campaign.def" --build "$build" --work "$d/work" 2>&1); rc=$?
     wait $filler
-    [ $rc -ne 0 ] && grep -Eq "campaign: ERROR: cannot add the (quake )?row of $ch to $d/mnt/faults/(runs|quakes).tsv \(file system full" <<< "$out" \
+    d_re=$(sed 's/[]\\[*^$()+?{}|.]/\\&/g' <<< "$d")    # the folder as a literal in the ERE (build-matrix/20260704+dfsg-2)
+    [ $rc -ne 0 ] && grep -Eq "campaign: ERROR: cannot add the (quake )?row of $ch to $d_re/mnt/faults/(runs|quakes)\.tsv \(file system full" <<< "$out" \
       || fail "full campaign folder: status $rc, '$out'"
     cmp -s "$d/runs.before" "$d/mnt/faults/runs.tsv" || fail "runs.tsv changed on the full disk"
     echo "ok: full campaign folder: status $rc, '$(grep ERROR <<< "$out" | head -1)'; runs.tsv as it was, byte for byte"
