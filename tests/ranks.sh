@@ -26,7 +26,9 @@ run() {   # run NP PX,PY,PZ TAG ARGS...: in.ranks-case on NP ranks
   mpirun --oversubscribe -np "$np" "$lmp" -nocite -screen none -log "$tag.log" -in "$here/ranks/in.ranks-case" \
     -var plugin "$plugin" -var packing ranks.data -var tag "$tag" -var px "$px" -var py "$py" -var pz "$pz" "$@" \
     || fail "$tag: lmp failed: $(grep -m1 ERROR "$tag.log" || tail -2 "$tag.log")"
-  grep -q "^ranks: $np ranks" "$tag.log" || fail "$tag: no closing line in $tag.log"
+  grep -q "^ranks: grid " "$tag.log" || fail "$tag: no closing line in $tag.log"
+  local g; g=$(grep -m1 -o "[0-9]* by [0-9]* by [0-9]* MPI processor grid" "$tag.log" | awk '{print $1 * $3 * $5}')
+  [ "$g" = "$np" ] || fail "$tag: the processor grid of $tag.log has ${g:-no} ranks, not $np"
   if grep -q "Lost atoms" "$tag.log"; then fail "$tag: atoms lost"; fi
 }
 grid_of() { grep -m1 -o "[0-9]* by [0-9]* by [0-9]* MPI processor grid" "$1.log"; }
