@@ -294,6 +294,25 @@ def slope_scan(rows, phic, convention="inner", speeds=SCAN_SPEEDS, shifts=SCAN_S
     return out
 
 
+def speed_exponents(rows, phic, convention="inner", speeds=(1.0, 10.0, 100.0)):
+    """Rows ``(pair, phi, phi - phi_c, e1, e2, I)``: at each phi of a pair's CH material that
+    has all three ``speeds``, the log-log slopes of sigma* against U between the first two
+    (e1) and the last two (e2), and I at the last (claims --scan)."""
+    out = []
+    for pair in PAIRS:
+        pc = pair_phic(pair, phic, convention)[0]
+        pts = {(p.U, round(p.phi, 6)): p for p in
+               points([r for r in rows if is_material(r, "CH", pair.mu0)], convention)
+               if p.sigma_star > 0}
+        for phi in sorted({k[1] for k in pts}):
+            s = [pts.get((u, phi)) for u in speeds]
+            if all(s):
+                e = [math.log(b.sigma_star / a.sigma_star) / math.log(v / u)
+                     for a, b, u, v in zip(s, s[1:], speeds, speeds[1:])]
+                out.append((pair.name, phi, round(phi - pc, 4), e[0], e[1], s[-1].I))
+    return out
+
+
 def collapse_claims(pc, low=None):
     """Claims of one pair: regime-A slope, regime-B flatness, SH on or off CH's curve.
     ``low``: the pair's collapse at U <= 10 only, whose slopes the notes give beside."""

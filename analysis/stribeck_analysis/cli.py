@@ -221,6 +221,8 @@ def cmd_claims(a, tables):
     if a.scan:
         _table("pair speeds dphi_c phi_c U slope_A se n_A paper paper_err pull slope_B se_B "
                "n_B".split(), cl.slope_scan(rows, phic, a.convention))
+        _table("pair phi dphi exp_U1_10 exp_U10_100 I_U100".split(),
+               cl.speed_exponents(rows, phic, a.convention))
         return
     out = []
     pcs = [cl.pair_collapse(p, rows, phic, a.convention) for p in cl.PAIRS]

@@ -125,6 +125,15 @@ def test_slope_scan_finds_a_bent_branch(tmp_path):
     # phi_c moved: the rescaled points move, the slope with them
     assert scan[("0.607", "U <= 10", 0.005)][3] == pytest.approx(PHIC + 0.005)
     assert scan[("0.607", "U <= 10", 0.005)][5] != pytest.approx(low[5], abs=0.01)
+    # the local exponents of CH's stress in U: 2 from 1 to 10, 1 from 10 to 100 below phi_c
+    ex = [e for e in cl.speed_exponents(data, phic) if e[0] == "0.607"]
+    assert len(ex) == 6
+    for pair, phi, dphi, e1, e2, I in ex:
+        assert dphi == pytest.approx(phi - PHIC, abs=1e-4)
+        if phi < PHIC:
+            assert e1 == pytest.approx(2.0, abs=0.1) and e2 == pytest.approx(1.0, abs=0.1)
+        else:
+            assert e1 == pytest.approx(0.0, abs=1e-9) and e2 == pytest.approx(0.0, abs=1e-9)
     # the claim row keeps every speed and gives the U <= 10 slope in its note
     c = {x.claim: x for x in cl.collapse_claims(
         cl.pair_collapse(cl.PAIRS[2], data, phic),
