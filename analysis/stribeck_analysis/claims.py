@@ -115,9 +115,12 @@ def load_rows(tables, scene="quick"):
 
     Each row gets ``campaign``, ``prep`` and, where the campaign's ``quakes.tsv`` has the
     run, ``quaking`` (bool) and ``quake_events`` (int). Rows of campaigns with ``prep =
-    own``, of another scene, or of a non-default contact are left out.
+    own``, of another scene, or of a non-default contact are left out. A run that two
+    campaigns hold (the same material, U, phi, seed and strain window: the same packing,
+    e.g. SH Vc = 0.6 at U = 1 in phic-quick-U1 and state-quick-U1) is kept once, from the
+    first of ``tables`` that has it: it is one sample, not two.
     """
-    rows = []
+    rows, seen = [], set()
     for t in tables:
         d = os.path.dirname(os.path.abspath(t))
         keys = _def_keys(os.path.join(d, "campaign.def"))
@@ -131,6 +134,11 @@ def load_rows(tables, scene="quick"):
                     p.get("gamman", GAMMAN_DEFAULT) != GAMMAN_DEFAULT:
                 continue
             p["campaign"] = os.path.basename(d)
+            key = tuple(p.get(k) for k in ("model", "mu0", "Vc", "U", "phi", "seed",
+                                           "strain_window"))
+            if key in seen:
+                continue
+            seen.add(key)
             q = quakes.get(p["run"])
             if q is not None:
                 p["quaking"] = q["quaking"] == "yes"

@@ -232,6 +232,14 @@ def test_state_diagram_beyond_ch_limit(tmp_path):
     assert "12 SH runs without a CH limit left out" in cl.state_claims(data, phic)[0].note
 
 
+def test_a_run_in_two_campaigns_counts_once(tmp_path):
+    rows = [_row("SH", 0.6, 1, 1e-4, vc=0.6, seed=s) for s in (1, 2)]
+    a = _write(tmp_path / "a", rows)
+    b = _write(tmp_path / "b", rows[:1] + [_row("SH", 0.61, 1, 1e-4, vc=0.6)])
+    data = cl.load_rows([a, b])
+    assert len(data) == 3 and [r["campaign"] for r in data] == ["a", "a", "b"]
+
+
 def test_own_prep_campaigns_are_left_out(tmp_path):
     t = _write(tmp_path / "own", _collapse_rows(0.2, 0.06, PHIC, 0.25), prep="own")
     assert cl.load_rows([t]) == []
