@@ -391,15 +391,44 @@ def pair_plateau(pair, rows):
                    np.array([r["mu_eff_se"] for r in rs])), models
 
 
+def plateau_trend(pair, rows, I_max):
+    """``(b, b_se, (mean, se, n))``: the weighted least-squares slope of mu_eff against
+    log10 I over the pair's runs with I <= I_max (a plateau has none), and the weighted
+    mean of the runs within a factor 2 of the lowest I."""
+    rs = [r for r in _pair_rows(pair, rows) if math.isfinite(r["I"]) and 0 < r["I"] <= I_max]
+    x = np.log10([r["I"] for r in rs])
+    y = np.array([r["mu_eff"] for r in rs])
+    w = 1.0 / np.array([r["mu_eff_se"] for r in rs]) ** 2
+    if len(rs) < 3 or np.ptp(x) == 0:
+        return 0.0, math.inf, (math.nan, math.nan, 0)
+    A = np.vstack([np.ones_like(x), x]).T
+    cov = np.linalg.inv(A.T @ (A * w[:, None]))
+    coef = cov @ (A.T @ (w * y))
+    chi2 = float(np.sum(w * (y - A @ coef) ** 2)) / max(len(x) - 2, 1)
+    b_se = math.sqrt(cov[1, 1] * max(chi2, 1.0))
+    m = x <= x.min() + math.log10(2.0)
+    lo = (float(np.sum(w[m] * y[m]) / np.sum(w[m])), float(1 / math.sqrt(np.sum(w[m]))),
+          int(m.sum()))
+    return float(coef[1]), b_se, lo
+
+
 def mu_claims(rows):
     """The low-I plateau of the 0.630 pair and where SH leaves CH for the 0.607 pair."""
     out = []
     p630, p607 = PAIRS[0], PAIRS[2]
     pl, models = pair_plateau(p630, rows)
     if pl is not None:
+        b, b_se, low = plateau_trend(p630, rows, pl.I_max)
+        flat = not abs(b) > Z_AGREE * b_se
         out.append(Claim("mu_eff plateau, pair 0.630", f"{PLATEAU_0630}", _f(pl.value, ".4f"),
-                         _f(pl.se, ".2g"), _verdict(pl.value, pl.se, PLATEAU_0630),
-                         f"weighted mean of {pl.n} runs (CH and SH) with I <= {pl.I_max:.2g}"))
+                         _f(pl.se, ".2g"),
+                         _verdict(pl.value, pl.se, PLATEAU_0630) if flat else "not-reached",
+                         f"weighted mean of {pl.n} runs (CH and SH) with I <= {pl.I_max:.2g}; "
+                         f"its trend d mu_eff / d log10 I = {b:.3f} +- {b_se:.2g}"
+                         + ("" if flat else
+                            f" (> 3 se: mu_eff still falls toward low I, the plateau lies "
+                            f"below our lowest I; the runs within a factor 2 of it: "
+                            f"{low[0]:.4f} +- {low[1]:.2g}, {low[2]} runs)")))
     else:
         out.append(Claim("mu_eff plateau, pair 0.630", f"{PLATEAU_0630}", "-", "-",
                          "not-reached", f"runs of {sorted(models) or 'neither model'} only"))

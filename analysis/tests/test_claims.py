@@ -189,6 +189,20 @@ def _state_rows(quaking, ch_events=3, sh_events=20):
     return rows, quakes
 
 
+def test_a_plateau_still_falling_is_not_reached(tmp_path):
+    # mu_eff = 0.125 + 0.04 log10(I / 1e-3) over I = 1e-3 .. 1e-2: no plateau in the data
+    rows = []
+    for k, I in enumerate(np.geomspace(1e-3, 1e-2, 12)):
+        for model in ("CH", "SH"):
+            rows.append(_row(model, 0.64 + 1e-4 * k, 1, 1e-4, I=I, vc=6e-5, mu0=0.001,
+                             mu=0.125 + 0.04 * math.log10(I / 1e-3)))
+    data = cl.load_rows([_write(tmp_path / "t", rows)])
+    b, b_se, low = cl.plateau_trend(cl.PAIRS[0], data, 1e-2)
+    assert b == pytest.approx(0.04, abs=1e-9) and low[2] == 8       # I <= 2e-3: 4 x 2
+    c = {x.claim: x for x in cl.mu_claims(data)}["mu_eff plateau, pair 0.630"]
+    assert c.verdict == "not-reached" and "still falls toward low I" in c.note
+
+
 def test_state_diagram_trends(tmp_path):
     rows, quakes = _state_rows(lambda U, vc, phi: U == 1 and vc == 0.06 and phi > PHIC)
     data = cl.load_rows([_write(tmp_path / "s", rows, quakes)])
