@@ -60,6 +60,14 @@ endif()
 
 if(LAMMPS_SOURCE_DIR)
   set(STOCK_LAMMPS OFF)
+  # the scripts that take a build folder (scripts/campaign --build, demo, valgrind,
+  # tests/longrun.sh) find lmp in BUILD/_deps/lammps-build, as in a stock build: point it
+  # at the given LAMMPS (make test-asan builds against the LAMMPS of build/)
+  set(_lmp_link ${CMAKE_BINARY_DIR}/_deps/lammps-build)
+  if(LAMMPS_BINARY_DIR AND NOT EXISTS ${_lmp_link} AND NOT IS_SYMLINK ${_lmp_link})
+    file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/_deps)
+    file(CREATE_LINK ${LAMMPS_BINARY_DIR} ${_lmp_link} SYMBOLIC)
+  endif()
 else()
   set(STOCK_LAMMPS ON)
   include(StockLAMMPS)
