@@ -97,7 +97,8 @@ case "$case" in
     for i in $(seq 3000); do [ -f "$w/$sh.restart" ] && break; sleep 0.02; done
     [ -f "$w/$sh.restart" ] || { kill -9 -- -"$pid"; fail "no restart file of $sh after 60 s: $(tail -2 "$d/killed.log")"; }
     kill -9 -- -"$pid" 2>/dev/null; wait "$pid" 2>/dev/null; sleep 0.5
-    pgrep -f "$w" > /dev/null && fail "processes of the killed campaign survived"
+    # (pgrep without the sanitizer build's LD_PRELOAD: it hangs in a futex with ASan preloaded)
+    env -u LD_PRELOAD pgrep -f "$w" > /dev/null && fail "processes of the killed campaign survived"
     [ -s "$d/faults/runs.tsv" ] && fail "the kill came after a row was written"
     killed_at=$(grep -vc '^#' "$w/$sh.series")
     total=$(grep -vc '^#' "$base/work/straight/$sh.series")

@@ -28,7 +28,9 @@ wait "$pid" 2>/dev/null
 sleep 0.5
 before=$(grep -vc '^#' "$dir/killed/tiny/runs.tsv")
 [ "$before" -ge 1 ] && [ "$before" -lt 4 ] || fail "the kill came at $before finished runs of 4: not mid-campaign"
-pgrep -f "$dir/work/killed" > /dev/null && fail "processes of the killed campaign survived"
+# (pgrep without the sanitizer build's LD_PRELOAD: procps' pgrep hangs in a futex with
+# the ASan runtime preloaded)
+env -u LD_PRELOAD pgrep -f "$dir/work/killed" > /dev/null && fail "processes of the killed campaign survived"
 echo "ok: campaign killed after $before of 4 runs"
 
 camp killed > "$dir/resumed.log" 2>&1 || fail "resumed campaign failed: $(tail -3 "$dir/resumed.log")"
