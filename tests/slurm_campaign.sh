@@ -16,6 +16,11 @@ for c in munged slurmctld slurmd sbatch squeue sinfo; do
   command -v $c >/dev/null || skip "$c not found (scripts/install-deps.sh installs munge slurmctld slurmd slurm-client)"
 done
 [ "$(id -u)" -eq 0 ] || skip "this single-node Slurm runs its daemons as root; run the tests as root"
+# the sanitizer build preloads the ASan runtime into every process of a test: munged does
+# not start under it (and procps' pgrep hangs); the Slurm path is tested in the plain builds
+case "${LD_PRELOAD:-}" in
+  *libasan*) skip "the sanitizer build preloads libasan into every process; munged does not start under it (tested in the plain builds)" ;;
+esac
 
 dir=$(mktemp -d /tmp/gs-slurm.XXXXXX)
 chmod 700 "$dir"
