@@ -71,6 +71,9 @@ for q in ("Z", "szz", "sxz"):
 sys.exit(1 if bad else 0)
 PY
 }
+# fill FILE: write zeros until the file system is full (dd without the sanitizer build's
+# LD_PRELOAD: coreutils' dd aborts under ASan, an aligned_alloc it calls is "invalid")
+fill() { env -u LD_PRELOAD dd if=/dev/zero of="$1" bs=1k 2>/dev/null; }
 mounted=()
 cleanup() { for m in "${mounted[@]}"; do umount "$m" 2>/dev/null; done; }
 trap cleanup EXIT
@@ -142,7 +145,7 @@ case "$case" in
     cp "$d/mnt/faults/runs.tsv" "$d/runs.before"
     # the runner's start-up probe must pass: fill the disk once the run is going
     ( for i in $(seq 600); do [ -f "$d/work/log.$ch" ] && break; sleep 0.1; done
-      dd if=/dev/zero of="$d/mnt/filler" bs=1k 2>/dev/null; true ) &
+      fill "$d/mnt/filler"; true ) &
     filler=$!
     mkdir -p "$d/work"; ln -sfn "$base/work/packings" "$d/packings"
     out=$("$top/scripts/campaign" run "$d/mnt/faults/campaign.def" --build "$build" --work "$d/work" 2>&1); rc=$?
@@ -164,11 +167,12 @@ case "$case" in
     d=$base/fullwork; rm -rf "$d"; mkdir -p "$d"; mkdef "$d/faults"
     grep -v "^$ch" "$base/straight/faults/runs.tsv" > "$d/faults/runs.tsv"
     cp "$d/faults/runs.tsv" "$d/runs.before"
-    mnt "$d/mnt" 8m
+    # room for the packing and the run's copy of the plugin (11 MB in the sanitizer build)
+    mnt "$d/mnt" $(( 8 + $(du -m "$build/granularstribeckplugin.so" | cut -f1) ))m
     mkdir -p "$d/mnt/packings"; cp "$base/work/packings/"quick_phi0.62_seed1.{restart,data,vars} "$d/mnt/packings/"
     # fill the disk once the run has written its first restart file
     ( for i in $(seq 600); do [ -f "$d/mnt/work/$ch.restart" ] && break; sleep 0.05; done
-      dd if=/dev/zero of="$d/mnt/filler" bs=1k 2>/dev/null; true ) &
+      fill "$d/mnt/filler"; true ) &
     filler=$!
     out=$("$top/scripts/campaign" run "$d/faults/campaign.def" --build "$build" --work "$d/mnt/work" 2>&1); rc=$?
     wait $filler
