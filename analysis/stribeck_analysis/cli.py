@@ -223,6 +223,8 @@ def cmd_claims(a, tables):
                "n_B".split(), cl.slope_scan(rows, phic, a.convention))
         _table("pair phi dphi exp_U1_10 exp_U10_100 I_U100".split(),
                cl.speed_exponents(rows, phic, a.convention))
+        _table("pair phi dphi exp_U0.1_1 exp_U1_10 I_U10".split(),
+               cl.speed_exponents(rows, phic, a.convention, speeds=(0.1, 1.0, 10.0)))
         return
     out = []
     pcs = [cl.pair_collapse(p, rows, phic, a.convention) for p in cl.PAIRS]
