@@ -518,10 +518,14 @@ def series_claims(runs, quakes):
 def state_rows(rows):
     """SH rows with a quake verdict, each with ``beyond_ch`` and ``beyond_ch_p``
     (:func:`beyond_ch`)."""
-    sr = [r for r in rows if r["model"] == "SH" and "quaking" in r]
-    for r in sr:
-        r["beyond_ch"], r["beyond_ch_p"] = beyond_ch(r, rows)
-    return sr
+    return [dict(r, **dict(zip(("beyond_ch", "beyond_ch_p"), beyond_ch(r, rows))))
+            for r in rows if r["model"] == "SH" and "quaking" in r]
+
+
+def state_cells(sr):
+    """The rows of :func:`state_rows` that have a CH limit, ``quaking`` set to the verdict
+    beyond it: what the state diagram's claims and its figure count."""
+    return [dict(r, quaking=r["beyond_ch"]) for r in sr if r["beyond_ch"] is not None]
 
 
 # The quake detector's verdict is absolute: at N = 500 and U = 1 cm/s it finds repeated
@@ -567,7 +571,7 @@ def state_claims(rows, phic, convention="inner"):
     counting as quaking when it quakes beyond the CH limit (:func:`beyond_ch`); runs
     without a CH limit at their U and phi are left out (the notes say how many)."""
     allsr = state_rows(rows)
-    sr = [dict(r, quaking=r["beyond_ch"]) for r in allsr if r["beyond_ch"] is not None]
+    sr = state_cells(allsr)
     nabs = sum(r["quaking"] for r in allsr)
     rule = (f"; quaking = the detector's verdict and more drops than the CH limit "
             f"(p < {P_BEYOND_CH:g}); {len(allsr) - len(sr)} SH runs without a CH limit left "

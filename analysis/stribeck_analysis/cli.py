@@ -257,8 +257,7 @@ def cmd_claims(a, tables):
         if runs:
             plots.plot_timeseries(runs, quakes, f("fig7_timeseries.png"))
         # Fig. 8 marks quaking beyond the CH limit (claims.beyond_ch): runs without one left out
-        sr = [dict(r, quaking=r["beyond_ch"]) for r in cl.state_rows(rows)
-              if r["beyond_ch"] is not None]
+        sr = cl.state_cells(cl.state_rows(rows))
         if sr:
             key = "phi" if a.convention == "centre" else "phi_inner"
             prange = (min(r[key] for r in sr), max(r[key] for r in sr))
