@@ -74,6 +74,12 @@ PY
 # fill FILE: write zeros until the file system is full (dd without the sanitizer build's
 # LD_PRELOAD: coreutils' dd aborts under ASan, an aligned_alloc it calls is "invalid")
 fill() { env -u LD_PRELOAD dd if=/dev/zero of="$1" bs=1k 2>/dev/null; }
+# fill_when FILE FILLER: in the background, fill the file system of FILLER once FILE exists
+# (or after 60 s); $filler is its pid
+fill_when() {
+  ( for i in $(seq 1200); do [ -f "$1" ] && break; sleep 0.05; done; fill "$2"; true ) &
+  filler=$!
+}
 mounted=()
 cleanup() { for m in "${mounted[@]}"; do umount "$m" 2>/dev/null; done; }
 trap cleanup EXIT
@@ -144,9 +150,7 @@ case "$case" in
     grep -v "^$ch" "$base/straight/faults/runs.tsv" > "$d/mnt/faults/runs.tsv"
     cp "$d/mnt/faults/runs.tsv" "$d/runs.before"
     # the runner's start-up probe must pass: fill the disk once the run is going
-    ( for i in $(seq 600); do [ -f "$d/work/log.$ch" ] && break; sleep 0.1; done
-      fill "$d/mnt/filler"; true ) &
-    filler=$!
+    fill_when "$d/work/log.$ch" "$d/mnt/filler"
     mkdir -p "$d/work"; ln -sfn "$base/work/packings" "$d/packings"
     out=$("$top/scripts/campaign" run "$d/mnt/faults/campaign.def" --build "$build" --work "$d/work" 2>&1); rc=$?
     wait $filler
@@ -171,9 +175,7 @@ case "$case" in
     mnt "$d/mnt" $(( 8 + $(du -m "$build/granularstribeckplugin.so" | cut -f1) ))m
     mkdir -p "$d/mnt/packings"; cp "$base/work/packings/"quick_phi0.62_seed1.{restart,data,vars} "$d/mnt/packings/"
     # fill the disk once the run has written its first restart file
-    ( for i in $(seq 600); do [ -f "$d/mnt/work/$ch.restart" ] && break; sleep 0.05; done
-      fill "$d/mnt/filler"; true ) &
-    filler=$!
+    fill_when "$d/mnt/work/$ch.restart" "$d/mnt/filler"
     out=$("$top/scripts/campaign" run "$d/faults/campaign.def" --build "$build" --work "$d/mnt/work" 2>&1); rc=$?
     wait $filler
     [ $rc -ne 0 ] && grep -q "campaign: ERROR: run $ch failed: the file system of $d/mnt/work is full or not writable (file system full" <<< "$out" \
