@@ -59,15 +59,9 @@ if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 if(LAMMPS_SOURCE_DIR)
+  # the scripts that take a build folder find this LAMMPS' lmp through LAMMPS_BINARY_DIR
+  # in the cache (scripts/lmp-path)
   set(STOCK_LAMMPS OFF)
-  # the scripts that take a build folder (scripts/campaign --build, demo, valgrind,
-  # tests/longrun.sh) find lmp in BUILD/_deps/lammps-build, as in a stock build: point it
-  # at the given LAMMPS (make test-asan builds against the LAMMPS of build/)
-  set(_lmp_link ${CMAKE_BINARY_DIR}/_deps/lammps-build)
-  if(LAMMPS_BINARY_DIR AND NOT EXISTS ${_lmp_link} AND NOT IS_SYMLINK ${_lmp_link})
-    file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/_deps)
-    file(CREATE_LINK ${LAMMPS_BINARY_DIR} ${_lmp_link} SYMBOLIC)
-  endif()
 else()
   set(STOCK_LAMMPS ON)
   include(StockLAMMPS)

@@ -9,8 +9,7 @@
 set -euo pipefail
 build=$(cd "${1:-build}" && pwd)
 top=$(cd "$(dirname "$0")/.." && pwd)
-lmp=$build/_deps/lammps-build/lmp
-[ -x "$lmp" ] || lmp=$(grep -m1 '^LAMMPS_BINARY_DIR' "$build/CMakeCache.txt" | cut -d= -f2)/lmp
+lmp=$("$top/scripts/lmp-path" "$build") || { echo "demo: build first (make build)" >&2; exit 1; }
 plugin=$build/granularstribeckplugin.so
 python=/usr/bin/python3
 for f in "$lmp" "$plugin"; do

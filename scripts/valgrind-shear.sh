@@ -15,7 +15,7 @@
 set -uo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-$top/build}" && pwd) || exit 1
-lmp=$build/_deps/lammps-build/lmp
+lmp=$("$top/scripts/lmp-path" "$build") || { echo "valgrind-shear: make build first"; exit 2; }
 plugin=$build/granularstribeckplugin.so
 for f in "$lmp" "$plugin"; do
   [ -x "$f" ] || [ -f "$f" ] || { echo "valgrind-shear: $f missing: make build first"; exit 2; }

@@ -33,14 +33,13 @@ rc=$?
 if [ $rc -ne 0 ]; then
   echo "FAIL: configure as $user: status $rc"; echo "$out" | tail -15; exit 1
 fi
-# _deps holds only the link lammps-build -> LAMMPS_BINARY_DIR (where the scripts that take
-# a build folder find lmp): nothing fetched, nothing built
-extra=$(find "$work/build/_deps" -mindepth 1 -maxdepth 1 ! -name lammps-build 2>/dev/null)
-if [ -n "$extra" ] || { [ -e "$work/build/_deps/lammps-build" ] && [ ! -L "$work/build/_deps/lammps-build" ]; }; then
+if [ -e "$work/build/_deps" ]; then
   echo "FAIL: configure with LAMMPS_SOURCE_DIR made $work/build/_deps: $(ls -A "$work/build/_deps")"; exit 1
 fi
-[ "$(readlink "$work/build/_deps/lammps-build")" = "$lbin" ] \
-  || { echo "FAIL: $work/build/_deps/lammps-build does not point at $lbin"; exit 1; }
+# the scripts that take a build folder find the given LAMMPS' lmp (scripts/lmp-path)
+found=$(env -u LMP "$src/scripts/lmp-path" "$work/build" 2>&1)
+[ "$found" = "$lbin/lmp" ] \
+  || { echo "FAIL: scripts/lmp-path $work/build gives '$found', not $lbin/lmp"; exit 1; }
 grep -q "^LAMMPS_SOURCE_DIR:PATH=$lsrc$" "$work/build/CMakeCache.txt" \
   || { echo "FAIL: LAMMPS_SOURCE_DIR not in the cache"; exit 1; }
 outside=$(find "$work/home" /tmp /var/tmp /dev/shm -xdev -user "$user" -newer "$work/stamp" \

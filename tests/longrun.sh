@@ -16,9 +16,10 @@ steps=${2:-1000000}
 work=${3:-$build/longrun}
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(dirname "$here")
-lmp=$build/_deps/lammps-build/lmp plugin=$build/granularstribeckplugin.so
-PYTHON=${PYTHON:-/usr/bin/python3}
 fail() { echo "FAIL: $*"; exit 1; }
+lmp=$("$top/scripts/lmp-path" "$build") || fail "no lmp for $build (make build)"
+plugin=$build/granularstribeckplugin.so
+PYTHON=${PYTHON:-/usr/bin/python3}
 [ -x "$lmp" ] && [ -f "$plugin" ] || fail "no lmp or plugin in $build (make build)"
 mkdir -p "$work" && cd "$work" || fail "cannot use $work"
 pack=quick_phi0.63_seed1
