@@ -448,11 +448,10 @@ def mu_claims(rows):
     return out
 
 
-def mu_split(rows, width=0.5):
-    """``(I_split, bins, significant bins)``: the upper edge of the highest half-decade
-    bin of I at and below which every bin (with >= 2 runs of each model) has SH and CH
-    mu_eff apart by more than 3 standard errors; ``I_split = None`` if the lowest such bin
-    is not apart; None without any such bin."""
+def mu_bins(rows, width=0.5):
+    """Rows ``(I_lo, I_hi, n_CH, mu_CH, se_CH, n_SH, mu_SH, se_SH, apart)``, one per bin of
+    log10 I (``width`` decades) with >= 2 runs of each model, lowest first: the mean mu_eff
+    of each model with its error, and whether they are apart by more than 3 errors."""
     ok = [r for r in rows if math.isfinite(r["I"]) and r["I"] > 0]
     bins = defaultdict(lambda: {"CH": [], "SH": []})
     for r in ok:
@@ -464,22 +463,48 @@ def mu_split(rows, width=0.5):
         # own block errors give (two or three runs estimate a scatter poorly)
         x, e = np.array(v).T
         return x.mean(), math.sqrt(max(x.var(ddof=1), np.mean(e ** 2)) / len(x))
-    sig = []
+    out = []
     for b in sorted(bins):
         ch, sh = bins[b]["CH"], bins[b]["SH"]
         if len(ch) < 2 or len(sh) < 2:
             continue
         (m_sh, e_sh), (m_ch, e_ch) = mean_se(sh), mean_se(ch)
-        sig.append((b, abs(m_sh - m_ch) > Z_AGREE * math.hypot(e_sh, e_ch)))
+        out.append((10 ** (b * width), 10 ** ((b + 1) * width), len(ch), m_ch, e_ch, len(sh),
+                    m_sh, e_sh, bool(abs(m_sh - m_ch) > Z_AGREE * math.hypot(e_sh, e_ch))))
+    return out
+
+
+def mu_split(rows, width=0.5):
+    """``(I_split, bins, significant bins)``: the upper edge of the highest half-decade
+    bin of I at and below which every bin (with >= 2 runs of each model) has SH and CH
+    mu_eff apart by more than 3 standard errors; ``I_split = None`` if the lowest such bin
+    is not apart; None without any such bin."""
+    sig = mu_bins(rows, width)
     if not sig:
         return None
     top = None
-    for b, s in sig:
-        if not s:
+    for b in sig:
+        if not b[-1]:
             break
-        top = b
-    return (None if top is None else 10 ** ((top + 1) * width), len(sig),
-            sum(s for _, s in sig))
+        top = b[1]
+    return top, len(sig), sum(b[-1] for b in sig)
+
+
+def mu_by_speed(rows, I_max=I_SPLIT_0607):
+    """Rows ``(pair, model, U, runs, I_min, I_max, mu_min, mu_max, mu_mean, slipperiness)``
+    of each pair's runs with I < ``I_max``, per model and speed (claims --scan): whether a
+    model's mu_eff there is one curve of I, or depends on U at the same I (the median
+    slipperiness gammadot d / Vc says how fast the contacts slide against SH's Vc)."""
+    out = []
+    for pair in PAIRS:
+        rs = [r for r in _pair_rows(pair, rows) if math.isfinite(r["I"]) and 0 < r["I"] < I_max]
+        for m in ("CH", "SH"):
+            for u in sorted({r["U"] for r in rs if r["model"] == m}):
+                v = [r for r in rs if r["model"] == m and r["U"] == u]
+                mu, i = [r["mu_eff"] for r in v], [r["I"] for r in v]
+                out.append((pair.name, m, u, len(v), min(i), max(i), min(mu), max(mu),
+                            float(np.mean(mu)), float(np.median([r["slipperiness"] for r in v]))))
+    return out
 
 
 # ---- Fig. 7: the time series -------------------------------------------------------------------

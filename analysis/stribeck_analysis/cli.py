@@ -225,6 +225,11 @@ def cmd_claims(a, tables):
                cl.speed_exponents(rows, phic, a.convention))
         _table("pair phi dphi exp_U0.1_1 exp_U1_10 I_U10".split(),
                cl.speed_exponents(rows, phic, a.convention, speeds=(0.1, 1.0, 10.0)))
+        _table("pair model U runs I_min I_max mu_min mu_max mu_mean slipperiness".split(),
+               cl.mu_by_speed(rows))
+        p607 = next(p for p in cl.PAIRS if p.name == "0.607")
+        _table("I_lo I_hi n_CH mu_CH se_CH n_SH mu_SH se_SH apart".split(),
+               cl.mu_bins(cl._pair_rows(p607, rows)))
         return
     out = []
     pcs = [cl.pair_collapse(p, rows, phic, a.convention) for p in cl.PAIRS]
@@ -362,7 +367,9 @@ def build_parser():
     sp["claims"].add_argument("--figures", metavar="DIR", help="write fig4..fig8 PNGs here")
     sp["claims"].add_argument("--scan", action="store_true",
                               help="print only the collapse slopes of each pair for subsets "
-                              "of the speeds and phi_c moved by -0.005, 0, +0.005")
+                              "of the speeds and phi_c moved by -0.005, 0, +0.005, the "
+                              "stress exponents in U, each pair's mu_eff below I = 2e-2 "
+                              "per model and speed, and the 0.607 pair's mu_eff bins of I")
     sp["claims"].add_argument("--bins", type=int, default=5, help="phi bins of Fig. 8")
     sp["claims"].add_argument("--command-text", default="scripts/rheology-results",
                               help="the command column of claims.tsv")

@@ -171,6 +171,33 @@ def test_mu_split_and_plateau(tmp_path):
     assert float(c["mu_eff plateau, pair 0.630"].ours) == pytest.approx(0.125, abs=0.003)
 
 
+def test_mu_by_speed_and_bins(tmp_path):
+    """SH of the 0.607 pair at 0.40 at U = 0.1 and 0.20 at U = 10, CH at 0.30 at both, all
+    in one decade of I: the per-speed table tells the branches apart, while the bins (both
+    speeds in each) see SH's mean on CH's curve."""
+    rows = []
+    for k, I in enumerate(np.geomspace(1.2e-3, 8e-3, 8)):
+        for U, mu_sh in ((0.1, 0.40), (10, 0.20)):
+            rows.append(_row("CH", 0.6 + 1e-4 * k, U, 1e-4, mu=0.30, I=I, mu0=0.2))
+            rows.append(_row("SH", 0.6 + 1e-4 * k, U, 1e-4, mu=mu_sh, I=I, vc=0.06))
+    rows.append(_row("SH", 0.65, 10, 1e-4, mu=0.5, I=0.5, vc=0.06))   # I above 2e-2: left out
+    data = cl.load_rows([_write(tmp_path / "s", rows)])
+    t = {(r[0], r[1], r[2]): r for r in cl.mu_by_speed(data)}
+    assert set(t) == {("0.607", m, u) for m in ("CH", "SH") for u in (0.1, 10)}
+    sh01, sh10, ch10 = t[("0.607", "SH", 0.1)], t[("0.607", "SH", 10)], t[("0.607", "CH", 10)]
+    assert sh01[3] == 8 and sh01[8] == pytest.approx(0.40) and sh10[8] == pytest.approx(0.20)
+    assert sh10[7] == pytest.approx(0.20) and ch10[8] == pytest.approx(0.30)
+    assert sh01[9] == pytest.approx(0.1 / 17 / 0.06) and ch10[9] == 0
+    bins = cl.mu_bins(cl._pair_rows(cl.PAIRS[2], data))
+    assert [(b[0], b[1]) for b in bins] == [pytest.approx((1e-3, 10 ** -2.5)),
+                                            pytest.approx((10 ** -2.5, 1e-2))]
+    assert all(b[6] == pytest.approx(0.30) and not b[-1] for b in bins)
+    assert cl.mu_split(cl._pair_rows(cl.PAIRS[2], data)) == (None, 2, 0)
+    out = cli("claims", tmp_path / "s" / "runs.tsv", "--phic", tmp_path / "none.tsv",
+              "--scan").stdout
+    assert "0.607\tSH\t0.1\t8\t" in out
+
+
 def _state_rows(quaking, ch_events=3, sh_events=20):
     """SH cells at U = 1 and 100 x 3 Vc x 3 phi, quaking (sh_events drops) where
     quaking(U, vc, phi), and the CH mu0 = 1 limit of each U and phi with ch_events drops
