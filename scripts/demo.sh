@@ -12,9 +12,7 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 lmp=$("$top/scripts/lmp-path" "$build") || { echo "demo: build first (make build)" >&2; exit 1; }
 plugin=$build/granularstribeckplugin.so
 python=/usr/bin/python3
-for f in "$lmp" "$plugin"; do
-  [ -e "$f" ] || { echo "demo: $f not found: build first (make build)" >&2; exit 1; }
-done
+[ -e "$plugin" ] || { echo "demo: $plugin not found: build first (make build)" >&2; exit 1; }
 out=${DEMO_OUT:-$build/demo}
 strain=${DEMO_STRAIN:-1.0}
 window=$(awk -v s="$strain" 'BEGIN { printf "%g", s - 0.2 }')

@@ -17,9 +17,7 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-$top/build}" && pwd) || exit 1
 lmp=$("$top/scripts/lmp-path" "$build") || { echo "valgrind-shear: make build first"; exit 2; }
 plugin=$build/granularstribeckplugin.so
-for f in "$lmp" "$plugin"; do
-  [ -x "$f" ] || [ -f "$f" ] || { echo "valgrind-shear: $f missing: make build first"; exit 2; }
-done
+[ -f "$plugin" ] || { echo "valgrind-shear: $plugin missing: make build first"; exit 2; }
 command -v valgrind > /dev/null || { echo "valgrind-shear: valgrind not installed (scripts/install-deps.sh)"; exit 2; }
 work=$build/valgrind
 mkdir -p "$work" && cd "$work" || exit 1

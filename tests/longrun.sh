@@ -20,7 +20,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 lmp=$("$top/scripts/lmp-path" "$build") || fail "no lmp for $build (make build)"
 plugin=$build/granularstribeckplugin.so
 PYTHON=${PYTHON:-/usr/bin/python3}
-[ -x "$lmp" ] && [ -f "$plugin" ] || fail "no lmp or plugin in $build (make build)"
+[ -f "$plugin" ] || fail "no plugin in $build (make build)"
 mkdir -p "$work" && cd "$work" || fail "cannot use $work"
 pack=quick_phi0.63_seed1
 if [ ! -f $pack.vars ]; then
