@@ -140,8 +140,11 @@ endforeach()
 set_tests_properties(pair_opt_np1 pair_opt_np2 restart_roundtrip_opt_np1 restart_roundtrip_opt_np2
   PROPERTIES ENVIRONMENT "${MPI_ENV};GS_LMP=${LMP_EXE}")
 
-# the campaign runner: definitions, kill and resume, Slurm
-include(${CMAKE_CURRENT_SOURCE_DIR}/campaigns.cmake)
+# the study's tests (study/tests: its campaign runner), where the study is there; the
+# package's tests do not need it
+if(EXISTS ${PROJECT_SOURCE_DIR}/study/tests/CMakeLists.txt)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/study/tests ${CMAKE_CURRENT_BINARY_DIR}/study)
+endif()
 
 # reliability: ranks and decompositions, the long run shortened, faults (doc/reliability.md)
 include(${CMAKE_CURRENT_SOURCE_DIR}/faults.cmake)

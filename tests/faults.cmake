@@ -51,25 +51,6 @@ set_tests_properties(shear_error_resume_tol PROPERTIES
   FIXTURES_REQUIRED "scenes_packing;faults_deck" DEPENDS shear_restart_identical)
 set_tests_properties(shear_restart_identical PROPERTIES FIXTURES_SETUP faults_deck)
 
-# the campaign runner: kill and resume from a restart file, read-only and full folders
-# (tmpfs mounts: skipped with the reason where they cannot be made, e.g. not root)
-add_test(NAME faults_campaign_setup
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_faults.sh ${CMAKE_BINARY_DIR} setup)
-set_tests_properties(faults_campaign_setup PROPERTIES FIXTURES_SETUP faults_campaign)
-foreach(c kill readonly fulltable fullwork)
-  add_test(NAME faults_campaign_${c}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_faults.sh ${CMAKE_BINARY_DIR} ${c})
-  set_tests_properties(faults_campaign_${c} PROPERTIES FIXTURES_REQUIRED faults_campaign
-    SKIP_RETURN_CODE 77)
-endforeach()
-set_tests_properties(faults_campaign_setup faults_campaign_kill faults_campaign_readonly
-  faults_campaign_fulltable faults_campaign_fullwork PROPERTIES
-  ENVIRONMENT "${MPI_ENV}" RUN_SERIAL TRUE TIMEOUT 900)
-
-# bad input of the campaign key restart_every
-gs_campaign_error(bad_restart_every "restart_every '-1': must be a strain >= 0"
-  "${_camp_ok}restart_every = -1\nmaterial a = model=ch mu0=0.2\n")
-
 # the long run shortened to 1e5 steps (make longrun: 1e6), on the packing of the scene tests
 add_test(NAME longrun_1e5
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/longrun.sh ${CMAKE_BINARY_DIR} 100000 ${CMAKE_CURRENT_BINARY_DIR}/scenes)

@@ -1,10 +1,10 @@
 """The paper's rheology and quaking claims (its Figs. 4-8) from committed campaign tables.
 
-Input: campaign tables (``campaigns/NAME/runs.tsv``, :mod:`stribeck_analysis.tables`), the
+Input: campaign tables (``study/campaigns/NAME/runs.tsv``, :mod:`stribeck_analysis.tables`), the
 quake table next to each (``quakes.tsv``: the detector's verdict per run, written by
-``scripts/campaign``), the runs a campaign keeps whole (``series/``: ``keep = series``) and
-``campaigns/phic.tsv`` (our phi_c). Output: one :class:`Claim` per claim of the paper
-(``campaigns/claims.tsv``) and the figures.
+``study/scripts/campaign``), the runs a campaign keeps whole (``series/``: ``keep = series``) and
+``study/tables/phic.tsv`` (our phi_c). Output: one :class:`Claim` per claim of the paper
+(``study/tables/claims.tsv``) and the figures.
 
 The rules, each stated where it is computed:
 
@@ -149,7 +149,7 @@ def load_rows(tables, scene="quick"):
 
 
 def read_phic(path, convention="inner", scene="quick"):
-    """``{(model, mu0 or Vc, U): (phi_c, err)}`` from ``campaigns/phic.tsv``."""
+    """``{(model, mu0 or Vc, U): (phi_c, err)}`` from ``study/tables/phic.tsv``."""
     out = {}
     if not path or not os.path.exists(path):
         return out
@@ -276,7 +276,7 @@ def pair_collapse(pair, rows, phic, convention="inner", shift=0.0, speeds=None):
 
 
 # Which points set the slopes: the collapse again with a subset of the speeds and with
-# phi_c moved by about its error (claims --scan; doc/results.md, Figs. 4-5)
+# phi_c moved by about its error (claims --scan; study/results.md, Figs. 4-5)
 SCAN_SPEEDS = (("all", None), ("U <= 10", lambda u: u <= 10), ("U >= 10", lambda u: u >= 10))
 SCAN_SHIFTS = (-0.005, 0.0, 0.005)
 
@@ -705,7 +705,7 @@ class ConventionTest:
 
 
 def convention_test(path, U=1.0, scene="quick"):
-    """One :class:`ConventionTest` per convention from ``campaigns/phic.tsv``: the CH
+    """One :class:`ConventionTest` per convention from ``study/tables/phic.tsv``: the CH
     materials of the paper that have a phi_c of ours at speed ``U``; ``chi2`` sums the
     squared pulls ``(ours - paper)/hypot(err, paper_err)``, ``p`` its upper tail."""
     from scipy.stats import chi2 as chi2_dist

@@ -210,7 +210,7 @@ def cmd_timeseries(a, runs):
 
 
 def cmd_claims(a, tables):
-    """Figs. 4-8 and campaigns/claims.tsv from campaign tables (stribeck_analysis.claims)."""
+    """Figs. 4-8 and study/tables/claims.tsv from campaign tables (stribeck_analysis.claims)."""
     import glob
     import os
 
@@ -322,8 +322,8 @@ def build_parser():
                        help="run PREFIX (of PREFIX.params/PREFIX.series) or PREFIX.params"
                             + ("; or a campaign table TABLE.tsv" if name == "phic" else "")
                             if name not in ("claims", "convention") else
-                            "campaign table campaigns/NAME/runs.tsv" if name == "claims" else
-                            "campaigns/phic.tsv (scripts/phic-results)")
+                            "campaign table study/campaigns/NAME/runs.tsv" if name == "claims" else
+                            "study/tables/phic.tsv (study/scripts/phic-results)")
         p.add_argument("-o", "--output", metavar="PNG", help="write the figure here")
         p.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
         if name in ("quake", "statediagram", "timeseries"):
@@ -356,10 +356,10 @@ def build_parser():
     sp["phic"].add_argument("-v", "--verbose", action="store_true",
                             help="print the xi_Z(phi) table of each curve")
     sp["claims"].add_argument("--phic", metavar="TSV", required=True,
-                              help="our phi_c: campaigns/phic.tsv (scripts/phic-results)")
+                              help="our phi_c: study/tables/phic.tsv (study/scripts/phic-results)")
     sp["claims"].add_argument("--convention", choices=("centre", "inner"), default="inner",
                               help="volume-fraction convention of phi and phi_c (default "
-                                   "inner, doc/results.md)")
+                                   "inner, study/results.md)")
     sp["convention"].add_argument("--U", type=float, default=1.0,
                                   help="driving speed of the phi_c compared (default 1)")
     sp["convention"].add_argument("--scene", choices=("quick", "paper"), default="quick")
@@ -371,7 +371,7 @@ def build_parser():
                               "stress exponents in U, each pair's mu_eff below I = 2e-2 "
                               "per model and speed, and the 0.607 pair's mu_eff bins of I")
     sp["claims"].add_argument("--bins", type=int, default=5, help="phi bins of Fig. 8")
-    sp["claims"].add_argument("--command-text", default="scripts/rheology-results",
+    sp["claims"].add_argument("--command-text", default="study/scripts/rheology-results",
                               help="the command column of claims.tsv")
     sp["collapse"].add_argument("--phic", type=float, required=True,
                                 help="critical volume fraction to rescale with")

@@ -24,7 +24,7 @@ The rule, for a series ``y`` sampled in time order:
    **and** at least ``asym = 3`` times as many sudden drops as sudden rises: quaking is a
    *repeated* stick-slip (the paper's "quasi-periodic growths and sudden drops"), one or
    two drops can be a single rearrangement, and by point 4 three false events in one
-   window are out of reach of noise. Measured on the campaigns (doc/results.md): the SH
+   window are out of reach of noise. Measured on the campaigns (study/results.md): the SH
    run of the Fig. 7 pair (U = 0.1 cm/s, I = 1.4e-4) has 34 drops and 0 rises; SH runs at
    U = 100 cm/s have, below phi_c, 25-51 drops and 41-67 rises, and above it 0-7 drops
    and 5-19 rises (collisional bursts, which point 5 keeps from counting as quakes).
