@@ -12,8 +12,9 @@ export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM := 1
 
 all: build
 
+# what each target needs from Debian, installed when missing (scripts/install-deps.sh)
 deps:
-	@scripts/install-deps.sh
+	@scripts/install-deps.sh build
 
 $(BUILD)/CMakeCache.txt: | deps
 	cmake -S . -B $(BUILD) $(CMAKE_ARGS)
@@ -24,17 +25,20 @@ build: configure
 	cmake --build $(BUILD) -j$(NPROC)
 
 test: build
+	@scripts/install-deps.sh analysis test
 	ctest --test-dir $(BUILD) --output-on-failure -j$(NPROC) -LE long
 	@grep -h '^SKIP: ' $(BUILD)/Testing/Temporary/LastTest.log 2>/dev/null | sed 's/^/make test: skipped test: /' || true
 	@if [ -d analysis/tests ]; then \
 	  cd analysis && $(PYTHON) -m pytest -q; fi
 
 demo: build
+	@scripts/install-deps.sh analysis
 	scripts/demo.sh $(BUILD)
 
 # throughput of the pair styles, side by side (doc/benchmarks.md); BENCH=quick: ~4 min
 BENCH ?= full
 bench: build
+	@scripts/install-deps.sh analysis
 	bench/bench.sh $(BUILD) $(BENCH)
 
 # the long checks (doc/reliability.md), not part of `make test`: the ctest tests labelled
@@ -42,6 +46,7 @@ bench: build
 # in make test: ctest -R longrun)
 LONGRUN_STEPS ?= 1000000
 longrun: build
+	@scripts/install-deps.sh analysis test
 	nice -n 19 ctest --test-dir $(BUILD) --output-on-failure -L long
 	nice -n 19 tests/longrun.sh $(BUILD) $(LONGRUN_STEPS)
 
@@ -54,6 +59,7 @@ CLUSTER_PACKAGES ?= KSPACE,OPENMP,MOLECULE,RIGID
 
 # the suite against a cluster-style LAMMPS (KSPACE with FFTW3, OPENMP, MOLECULE, RIGID)
 test-cluster: deps
+	@scripts/install-deps.sh cluster analysis test
 	cmake -S . -B $(CLUSTER_BUILD) -D STOCK_LAMMPS_PACKAGES=$(CLUSTER_PACKAGES) $(CMAKE_ARGS)
 	$(NICE) cmake --build $(CLUSTER_BUILD) -j$(NPROC)
 	$(NICE) ctest --test-dir $(CLUSTER_BUILD) --output-on-failure -j$(NPROC) -LE long
@@ -63,12 +69,14 @@ test-cluster: deps
 # version reuses $(BUILD)); summary in build-matrix/summary.txt
 MATRIX ?= 20220106.git7586adbb6a+ds1-2 20250204+dfsg.1-2 20260704+dfsg-2
 test-matrix: deps
+	@scripts/install-deps.sh analysis test
 	$(NICE) scripts/test-matrix.sh $(MATRIX)
 
 # the suite with the plugin and the test programs built with -fsanitize=address,undefined,
 # against the (unsanitized) LAMMPS of $(BUILD)
 ASAN_BUILD ?= build-asan
 test-asan: build
+	@scripts/install-deps.sh analysis test
 	cmake -S . -B $(ASAN_BUILD) -D GRANULAR_STRIBECK_SANITIZE=on \
 	  -D LAMMPS_SOURCE_DIR=$(firstword $(wildcard $(CURDIR)/$(BUILD)/_deps/lammps-*/src)) \
 	  -D LAMMPS_BINARY_DIR=$(CURDIR)/$(BUILD)/_deps/lammps-build $(CMAKE_ARGS)
@@ -78,6 +86,7 @@ test-asan: build
 
 # a short SH shear run (examples/shear/in.shear) under valgrind memcheck
 valgrind: build
+	@scripts/install-deps.sh valgrind
 	$(NICE) scripts/valgrind-shear.sh $(BUILD)
 
 clean:
