@@ -1,0 +1,59 @@
+"""``cd study && /usr/bin/python3 -m stribeck_study COMMAND``: the study's tables, figures
+and report from the committed tables (nothing is run).
+
+Commands (paths relative to the repository; ``--top`` is the repository, default ``..``):
+
+- ``phic-verdicts < raw > study/tables/phic.tsv``: add ``rule paper source verdict`` to the
+  phi_c table that ``study/scripts/phic-results`` computes;
+- ``claims``: ``study/tables/claims.tsv`` (every rule of rules.md, both conventions);
+- ``figures``: ``study/figures/fig{1,2,4,5,6,7,8}_*.png``;
+- ``report``: the generated parts of ``study/results.md``, between its
+  ``<!-- generated: NAME -->`` and ``<!-- end -->`` lines.
+"""
+
+import argparse
+import os
+import sys
+
+from . import data, tables
+
+
+def _studies(top, phic=None):
+    return [data.load(top, "quick", phic), data.load(top, "paper", phic)]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="stribeck_study", description=__doc__.split("\n")[0])
+    ap.add_argument("command", choices=("phic-verdicts", "claims", "figures", "report"))
+    ap.add_argument("--top", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                  "..", ".."),
+                    help="the repository (default: the one holding this package)")
+    a = ap.parse_args(argv)
+    top = os.path.abspath(a.top)
+    st = os.path.join(top, "study")
+    if a.command == "phic-verdicts":
+        raw = sys.stdin.read().splitlines()
+        # the phi_c values come from stdin: the studies need only the rows (identities)
+        studies = _studies(top, os.devnull)
+        for ln in tables.phic_verdict_columns(raw, studies):
+            print(ln)
+        return 0
+    studies = _studies(top)
+    if a.command == "claims":
+        old = tables.old_verdicts(os.path.join(st, "tables", "claims-56a7c85.tsv"))
+        rows = tables.claim_rows(studies, old)
+        tables.write_claims(rows, os.path.join(st, "tables", "claims.tsv"))
+        from .rules import counts
+        c = counts(rows)
+        print("claims.tsv: " + ", ".join(f"{v} {k}" for k, v in c.items()) + " (primary rows)",
+              file=sys.stderr)
+        return 0
+    if a.command == "figures":
+        from . import figures
+        figures.all_figures(studies[0], os.path.join(st, "figures"))
+        return 0
+    if a.command == "report":
+        from . import report
+        report.rewrite(os.path.join(st, "results.md"), os.path.join(st, "tables"))
+        return 0
+    return 2
