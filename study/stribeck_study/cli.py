@@ -25,6 +25,8 @@ def _studies(top, phic=None):
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="stribeck_study", description=__doc__.split("\n")[0])
     ap.add_argument("command", choices=("phic-verdicts", "claims", "figures", "report"))
+    ap.add_argument("--which", choices=("all", "phic", "rheology"), default="all",
+                    help="figures: Figs. 1-2 (phic), 4-8 (rheology) or all")
     ap.add_argument("--top", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                                   "..", ".."),
                     help="the repository (default: the one holding this package)")
@@ -50,7 +52,9 @@ def main(argv=None):
         return 0
     if a.command == "figures":
         from . import figures
-        figures.all_figures(studies[0], os.path.join(st, "figures"))
+        fn = {"all": figures.all_figures, "phic": figures.phic_figures,
+              "rheology": figures.rheology_figures}[a.which]
+        fn(studies[0], os.path.join(st, "figures"))
         return 0
     if a.command == "report":
         from . import report

@@ -14,7 +14,11 @@ class Value:
     line: str
 
     def text(self):
-        return f"{self.value:g} +- {self.se:g}" if self.se else f"{self.value:g}"
+        """As the paper prints it: the value to the digits of its +-."""
+        if not self.se:
+            return f"{self.value:g}"
+        nd = len(repr(self.se).split(".")[1]) if "." in repr(self.se) else 0
+        return f"{self.value:.{nd}f} +- {self.se:g}"
 
 
 @dataclass(frozen=True)

@@ -61,11 +61,11 @@ def phic_verdict_columns(raw, studies):
         model, U = r["model"], float(r["U"])
         v = float(r["mu0"] if model == "CH" else r["Vc"])
         got = _phic_paper(model, v, U)
-        if r.get("prep", "frictionless") != "frictionless":
+        if U >= 10:
+            cols = ["R1.2j", "none stated", "248, 253", "- (reported, not judged)"]
+        elif r.get("prep", "frictionless") != "frictionless":
             cols = ["-", got[1].text() if got else "-", got[1].line if got else "-",
                     "- (prep = own: no rule)"]
-        elif U >= 10:
-            cols = ["R1.2j", "none stated", "248, 253", "- (reported, not judged)"]
         elif got is None:
             cols = ["-", "-", "-", "-"]
         else:
