@@ -30,6 +30,7 @@ test: build
 	@grep -h '^SKIP: ' $(BUILD)/Testing/Temporary/LastTest.log 2>/dev/null | sed 's/^/make test: skipped test: /' || true
 	@if [ -d analysis/tests ]; then \
 	  cd analysis && $(PYTHON) -m pytest -q; fi
+	@if [ -f study/pytest.ini ]; then cd study && $(PYTHON) -m pytest -q; fi
 
 demo: build
 	@scripts/install-deps.sh analysis
