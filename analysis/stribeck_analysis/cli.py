@@ -111,11 +111,7 @@ def cmd_phic(a, runs):
     if a.trend:
         trend = [dict(model=c.key["model"], mu0=c.key["mu0"], lambda_sh=c.lambda_sh,
                       U=c.key["U"], phic=c.phic.value, err=c.phic.err) for c in cs if c.phic]
-        paper = None
-        if a.paper:
-            from .claims import PAPER_CH_PHIC, PAPER_SH_PHIC
-            paper = {"CH": PAPER_CH_PHIC, "SH": PAPER_SH_PHIC}
-        plots.plot_phic_trend(trend, a.trend, paper)
+        plots.plot_phic_trend(trend, a.trend)
 
 
 def cmd_collapse(a, runs):
@@ -209,94 +205,6 @@ def cmd_timeseries(a, runs):
         plots.plot_timeseries(runs, res, a.output)
 
 
-def cmd_claims(a, tables):
-    """Figs. 4-8 and study/tables/claims.tsv from campaign tables (stribeck_analysis.claims)."""
-    import glob
-    import os
-
-    from . import claims as cl
-    from . import plots
-    rows = cl.load_rows(tables, a.scene)
-    phic = cl.read_phic(a.phic, a.convention, a.scene)
-    if a.scan:
-        _table("pair speeds dphi_c phi_c U slope_A se n_A paper paper_err pull slope_B se_B "
-               "n_B".split(), cl.slope_scan(rows, phic, a.convention))
-        _table("pair phi dphi exp_U1_10 exp_U10_100 I_U100".split(),
-               cl.speed_exponents(rows, phic, a.convention))
-        _table("pair phi dphi exp_U0.1_1 exp_U1_10 I_U10".split(),
-               cl.speed_exponents(rows, phic, a.convention, speeds=(0.1, 1.0, 10.0)))
-        _table("pair model U runs I_min I_max mu_min mu_max mu_mean slipperiness".split(),
-               cl.mu_by_speed(rows))
-        p607 = next(p for p in cl.PAIRS if p.name == "0.607")
-        _table("I_lo I_hi n_CH mu_CH se_CH n_SH mu_SH se_SH apart".split(),
-               cl.mu_bins(cl._pair_rows(p607, rows)))
-        return
-    out = []
-    pcs = [cl.pair_collapse(p, rows, phic, a.convention) for p in cl.PAIRS]
-    for pc in pcs:
-        out += cl.collapse_claims(pc, cl.pair_collapse(pc.pair, rows, phic, a.convention,
-                                                       speeds=lambda u: u <= 10))
-    out += cl.mu_claims(rows)
-    series = sorted(p for t in tables for p in
-                    glob.glob(os.path.join(os.path.dirname(os.path.abspath(t)), "series",
-                                           "*.params")))
-    runs = [load_run(p) for p in series]
-    quakes = [qk.run_quakes(r, "szz") for r in runs]
-    out += cl.series_claims(runs, quakes)
-    out += cl.state_claims(rows, phic, a.convention)
-    _table("claim paper ours err verdict note".split(),
-           [(c.claim, c.paper, c.ours, c.err, c.verdict, c.note) for c in out])
-    if a.output:
-        cl.write_claims(out, a.output, a.command_text)
-    if a.figures:
-        os.makedirs(a.figures, exist_ok=True)
-        f = lambda n: os.path.join(a.figures, n)  # noqa: E731
-        plots.plot_pair_collapses([pc for pc in pcs if pc.pair.fig == 4], f("fig4_collapse.png"))
-        plots.plot_pair_collapses([pc for pc in pcs if pc.pair.fig == 5], f("fig5_collapse.png"))
-        panels = []
-        for p in (cl.PAIRS[0], cl.PAIRS[2]):
-            rs = cl._pair_rows(p, rows)
-            plat = cl.pair_plateau(p, rows)[0] if p is cl.PAIRS[0] else None
-            panels.append((f"CH µ0 = {p.mu0:g} / SH Vc = {p.vc:g} (pair {p.name})", rs, plat))
-        plots.plot_mu_pairs(panels, f("fig6_mu_I.png"))
-        if runs:
-            plots.plot_timeseries(runs, quakes, f("fig7_timeseries.png"))
-        # Fig. 8 marks quaking beyond the CH limit (claims.beyond_ch): runs without one left out
-        sr = cl.state_cells(cl.state_rows(rows))
-        if sr:
-            key = "phi" if a.convention == "centre" else "phi_inner"
-            prange = (min(r[key] for r in sr), max(r[key] for r in sr))
-            st = []
-            for u in sorted({r["U"] for r in sr}):
-                rs = [r for r in sr if r["U"] == u]
-                g = state_grid([r[key] for r in rs], [r["slipperiness"] for r in rs],
-                               [r["I"] for r in rs], [r["quaking"] for r in rs], a.bins, prange)
-                pts = sorted((math.log10(np.mean([r["slipperiness"] for r in rs
-                                                  if r["Vc"] == vc])), pc)
-                             for vc in {r["Vc"] for r in rs}
-                             for pc in [cl._vc_phic(phic, vc, u)] if pc is not None)
-                st.append((u, g, pts))
-            plots.plot_state_diagram(st, f("fig8_state_diagram.png"))
-
-
-def cmd_convention(a, tables):
-    """Which volume-fraction convention reproduces the paper's four CH phi_c together."""
-    from . import claims as cl
-    res = cl.convention_test(a.runs[0], a.U, a.scene)
-    _table("convention U mu0 phi_c err paper paper_err pull".split(),
-           [(t.convention, t.U) + r for t in res for r in t.rows])
-    _table("convention U materials chi2 p".split(),
-           [(t.convention, t.U, t.dof, t.chi2, t.p) for t in res])
-    ok = [t.convention for t in res if t.dof == 4 and t.p >= 0.01]
-    bad = [t.convention for t in res if t.dof == 4 and t.p < 0.01]
-    if any(t.dof < 4 for t in res):
-        print("# undecided: not all four CH materials have a phi_c at this U")
-    elif len(ok) == 1:
-        print(f"# decided: {ok[0]} (p >= 0.01; {', '.join(bad)} p < 0.01)")
-    else:
-        print(f"# undecided: p >= 0.01 for {ok or 'neither'}")
-
-
 COMMANDS = {
     "summary": (cmd_summary, "per-run time averages with block-averaged errors"),
     "phic": (cmd_phic, "phi_c from the peak of xi_Z(phi), one curve per material/speed"),
@@ -305,8 +213,6 @@ COMMANDS = {
     "quake": (cmd_quake, "quake events, rate, drop sizes and verdict per run"),
     "statediagram": (cmd_statediagram, "phi x slipperiness state diagram per U (SH runs)"),
     "timeseries": (cmd_timeseries, "stress series of runs side by side + mean stresses"),
-    "convention": (cmd_convention, "centre or inner: chi^2 of our four CH phi_c vs the paper's"),
-    "claims": (cmd_claims, "the paper's Figs. 4-8 claims from campaign tables (claims.tsv)"),
 }
 
 
@@ -320,10 +226,7 @@ def build_parser():
         p = sub.add_parser(name, help=help_, description=help_)
         p.add_argument("runs", nargs="+", metavar="RUN",
                        help="run PREFIX (of PREFIX.params/PREFIX.series) or PREFIX.params"
-                            + ("; or a campaign table TABLE.tsv" if name == "phic" else "")
-                            if name not in ("claims", "convention") else
-                            "campaign table study/campaigns/NAME/runs.tsv" if name == "claims" else
-                            "study/tables/phic.tsv (study/scripts/phic-results)")
+                            + ("; or a campaign table TABLE.tsv" if name == "phic" else ""))
         p.add_argument("-o", "--output", metavar="PNG", help="write the figure here")
         p.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
         if name in ("quake", "statediagram", "timeseries"):
@@ -351,28 +254,8 @@ def build_parser():
                             help="wanted error of phi_c: print samples per phi needed")
     sp["phic"].add_argument("--trend", metavar="PNG",
                             help="also draw phi_c vs mu0 (CH) and lambda_SH (SH)")
-    sp["phic"].add_argument("--paper", action="store_true",
-                            help="--trend: draw the paper's phi_c beside ours")
     sp["phic"].add_argument("-v", "--verbose", action="store_true",
                             help="print the xi_Z(phi) table of each curve")
-    sp["claims"].add_argument("--phic", metavar="TSV", required=True,
-                              help="our phi_c: study/tables/phic.tsv (study/scripts/phic-results)")
-    sp["claims"].add_argument("--convention", choices=("centre", "inner"), default="inner",
-                              help="volume-fraction convention of phi and phi_c (default "
-                                   "inner, study/results.md)")
-    sp["convention"].add_argument("--U", type=float, default=1.0,
-                                  help="driving speed of the phi_c compared (default 1)")
-    sp["convention"].add_argument("--scene", choices=("quick", "paper"), default="quick")
-    sp["claims"].add_argument("--scene", choices=("quick", "paper"), default="quick")
-    sp["claims"].add_argument("--figures", metavar="DIR", help="write fig4..fig8 PNGs here")
-    sp["claims"].add_argument("--scan", action="store_true",
-                              help="print only the collapse slopes of each pair for subsets "
-                              "of the speeds and phi_c moved by -0.005, 0, +0.005, the "
-                              "stress exponents in U, each pair's mu_eff below I = 2e-2 "
-                              "per model and speed, and the 0.607 pair's mu_eff bins of I")
-    sp["claims"].add_argument("--bins", type=int, default=5, help="phi bins of Fig. 8")
-    sp["claims"].add_argument("--command-text", default="study/scripts/rheology-results",
-                              help="the command column of claims.tsv")
     sp["collapse"].add_argument("--phic", type=float, required=True,
                                 help="critical volume fraction to rescale with")
     sp["rheology"].add_argument("--imax", type=float,
@@ -387,16 +270,8 @@ def main(argv=None):
     """Entry point; returns the exit status."""
     a = build_parser().parse_args(argv)
     try:
-        if a.command == "convention":
-            COMMANDS[a.command][0](a, a.runs)
-        elif a.command == "claims":
-            bad = [t for t in a.runs if not t.endswith(".tsv")]
-            if bad:
-                raise ValueError(f"claims reads campaign tables (runs.tsv), not {bad[0]}")
-            COMMANDS[a.command][0](a, a.runs)
-        else:
-            runs = _load(a.runs, a.quiet, tables=a.command == "phic")
-            COMMANDS[a.command][0](a, runs)
+        runs = _load(a.runs, a.quiet, tables=a.command == "phic")
+        COMMANDS[a.command][0](a, runs)
     except (FormatError, FileNotFoundError, PhiCError, ValueError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -252,47 +252,6 @@ def _edges(centres):
     return np.concatenate([[2 * c[0] - mid[0]], mid, [2 * c[-1] - mid[-1]]])
 
 
-def plot_pair_collapses(pcs, path=None):
-    """The collapse of CH/SH pairs (the paper's Figs. 4-5), one panel per pair.
-
-    Parameters
-    ----------
-    pcs : list of stribeck_analysis.claims.PairCollapse
-    path : str
-    """
-    fig, axes = _figure(len(pcs))
-    fig.set_size_inches(4.8 * len(pcs), 4.0)
-    for ax, pc in zip(axes, pcs):
-        col = pc.col
-        if col is None:
-            ax.set_title(f"pair {pc.pair.name}: no data")
-            continue
-        us = sorted(set(pc.U))
-        fmts = dict(zip(us, "os^dv<>"))
-        for model in ("CH", "SH"):
-            for u in us:
-                for r, alpha in (("A", 1.0), ("B", 0.5)):
-                    m = (pc.models == model) & (pc.U == u) & (col.regime == r)
-                    if m.any():
-                        ax.plot(col.G[m], col.S[m], alpha=alpha,
-                                label=f"{model}, U = {u:g}" if r == "A" or not
-                                ((pc.models == model) & (pc.U == u) & (col.regime == "A")).any()
-                                else None, **_marker(model, fmts[u]))
-        if col.fit_A is not None:
-            g = np.geomspace(col.G[col.regime == "A"].min(), col.G[col.regime == "A"].max())
-            ax.plot(g, 10 ** col.fit_A.intercept * g ** col.fit_A.slope, "k--", lw=1,
-                    label=f"A: slope {col.fit_A.slope:.2f} ± {col.fit_A.slope_se:.2f} "
-                          f"(paper {pc.pair.slope})")
-        ax.set(xscale="log", yscale="log",
-               xlabel=r"$\dot\gamma^* |\phi-\phi_c|^{-4/3}$ (–)",
-               ylabel=r"$\sigma^*_{zz} |\phi-\phi_c|^{-1}$ (–)",
-               title=(f"CH µ0 = {pc.pair.mu0:g} / SH Vc = {pc.pair.vc:g}: "
-                      rf"$\phi_c$ = {pc.phic:.3f}" + (" (paper's)" if pc.phic_source == "paper"
-                                                     else "")))
-        ax.legend(title=r"faint: regime B ($\phi > \phi_c$)", fontsize=6, title_fontsize=6)
-    return _save(fig, path)
-
-
 def plot_mu_pairs(panels, path=None):
     """mu_eff(I) of CH/SH pairs (the paper's Fig. 6), one panel per pair.
 

@@ -14,7 +14,7 @@ from stribeck_analysis.statediagram import columns
 
 from . import paper as P
 from . import rules as R
-from .data import phi_of, seed_points
+from .data import phi_of
 
 plt = PL.plt
 CONV = "inner"
