@@ -220,7 +220,9 @@ def seed_points(rows, convention):
             mu_se = mu.std(ddof=1) / math.sqrt(len(mu))
         else:
             s_se, mu_se = rs[0]["szz_se"] / rs[0]["Kn"], rs[0]["mu_eff_se"]
+        I = [r["I"] for r in rs if r["I"] > 0 and math.isfinite(r["I"])]
         out.append(dict(model=model, U=u, phi=phi, n=len(rs), sigma_star=float(s.mean()),
+                        I=float(np.exp(np.mean(np.log(I)))) if I else math.inf,
                         sigma_se=float(s_se), gdot_star=float(rs[0]["gdot_star"]),
                         mu=float(mu.mean()), mu_se=float(mu_se)))
     return out

@@ -464,9 +464,9 @@ class Design:
 
 
 def design(S, p, conv):
-    """phi_A and phi_B of a pair: the grid phi common to every speed (most speeds where
-    none is common to all) nearest phi_c - 0.02 and phi_c + 0.01, phi_c = our CH phi_c at
-    U = 1."""
+    """phi_A and phi_B of a pair: the grid phi (of its CH runs) common to every speed of the
+    pair nearest phi_c - 0.02 and phi_c + 0.01, phi_c = our CH phi_c at U = 1; None for a
+    side without such a phi."""
     st = phic_state(S, "CH", p.mu0, 1.0, conv)
     if st[0] != "found":
         return None
@@ -482,12 +482,14 @@ def design(S, p, conv):
     if not grid:
         return None
 
+    speeds = set().union(*grid.values())
+
     def pick(target, side):
-        cand = [k for k in grid if (phis[k] < pc if side == "A" else phis[k] > pc)]
+        cand = [k for k in grid if grid[k] == speeds and
+                (phis[k] < pc if side == "A" else phis[k] > pc)]
         if not cand:
             return None
-        most = max(len(grid[k]) for k in cand)
-        return min((k for k in cand if len(grid[k]) == most), key=lambda k: abs(phis[k] - target))
+        return min(cand, key=lambda k: abs(phis[k] - target))
     a, b = pick(pc - 0.02, "A"), pick(pc + 0.01, "B")
     return Design(pc, phis.get(a, math.nan), phis.get(b, math.nan), a, b,
                   sorted(grid.get(a, ())), sorted(grid.get(b, ())))
@@ -507,13 +509,14 @@ def _no01(us):
     return "" if 0.01 in us else "; U = 0.01 missing (the paper's design starts there)"
 
 
-def r1_4a(S, conv):
+def r1_4a(S, conv, old=None):
     """R1.4a: regime-A slope, CH only, at phi_A, every speed; pull against the caption's."""
     out = []
     for p in P.PAIRS:
         d = design(S, p, conv)
         kw = dict(rule="R1.4a", fig=p.fig, claim=f"regime-A slope, pair {p.name} (two-phi)",
-                  source=p.slope.line, paper=p.slope.text(), models=f"CH mu0 {p.mu0:g}")
+                  source=p.slope.line, paper=p.slope.text(), models=f"CH mu0 {p.mu0:g}",
+                  old_verdict=(old or {}).get(f"collapse slope A, pair {p.name}", "-"))
         if d is None or d.key_A is None or not speeds_ok(d.speeds_A):
             out.append(_mk(S, conv, ours="-", err="-", verdict=NOT_REACHED,
                            phi=f(d.phi_A) if d else "-", U=speeds_text(d.speeds_A) if d else "-",
@@ -573,6 +576,15 @@ def _flat(fit):
     return INCONCLUSIVE
 
 
+def local_exponents(pts):
+    """The log-log slope of sigma* between successive speeds and I at each: where a
+    regime-B fit bends (the measured cause of a slope that is not flat)."""
+    pts = sorted(pts, key=lambda q: q["U"])
+    ex = [f"{a['U']:g}->{b['U']:g}: {math.log(b['sigma_star'] / a['sigma_star']) / math.log(b['U'] / a['U']):.2f}"
+          for a, b in zip(pts, pts[1:])]
+    return "exponents " + ", ".join(ex) + "; I " + ", ".join(f"{q['I']:.2g}" for q in pts)
+
+
 def r1_4c(S, conv, old=None):
     """R1.4c: regime B "almost independent": slope +- 2 se within [-0.2, 0.2]; CH at
     phi_B for every pair, SH at phi_B too for the Fig. 4 pairs."""
@@ -599,7 +611,7 @@ def r1_4c(S, conv, old=None):
                 continue
             verdict = _flat(fit)
             note = f"slope +- 2 se = [{fit[0] - 2 * fit[1]:.3f}, {fit[0] + 2 * fit[1]:.3f}]" \
-                + _no01(us)
+                + _no01(us) + "; " + local_exponents(pts)
             if model == "SH" and p.vc == 6000.0:
                 ids = [runs_identical(S, u) for u in us]
                 if all(s for _, s in ids):
@@ -655,14 +667,17 @@ def r1_4d(S, conv, old=None):
                                err="-", verdict=IDENTITY, phi=phitxt, U=speeds_text(us),
                                note=f"{sum(n for n, _ in ids)} matched runs digit-identical", **kw))
                 continue
-        verdicts = [equivalence(r[0], r[1], EQUIV_TOL_DEC) for _, _, r in res]
-        v = DISAGREES if "differ" in verdicts else INCONCLUSIVE if "between" in verdicts \
-            else AGREES
-        out.append(_mk(S, conv, ours=", ".join(f"{lab}: {r[0]:+.3f}" for lab, _, r in res),
-                       err=", ".join(f"{r[1]:.2g}" for _, _, r in res), verdict=v, phi=phitxt,
-                       U=speeds_text(us), note="d = mean log10(sigma_SH/sigma_CH); "
-                       + ", ".join(f"{lab}: {r[2]} speeds, {e}" for (lab, _, r), e in
-                                   zip(res, verdicts)), **kw))
+        # one d over every point of both phi (R1.4d): the mean of the per-phi means weighted
+        # by their numbers of points, its se from the points' se
+        n = sum(r[2] for _, _, r in res)
+        d = sum(r[0] * r[2] for _, _, r in res) / n
+        se = math.sqrt(sum((r[1] * r[2]) ** 2 for _, _, r in res)) / n
+        e = equivalence(d, se, EQUIV_TOL_DEC)
+        v = {"same": AGREES, "differ": DISAGREES, "between": INCONCLUSIVE}[e]
+        out.append(_mk(S, conv, ours=f"{d:+.3f}", err=f(se, ".2g"), verdict=v, phi=phitxt,
+                       U=speeds_text(us), note=f"d = mean log10(sigma_SH/sigma_CH) over {n} "
+                       "points; " + ", ".join(f"phi_{lab}: {r[0]:+.3f} +- {r[1]:.2g} at U = "
+                                              f"{speeds_text(r[3])}" for lab, _, r in res), **kw))
     return out
 
 
@@ -928,14 +943,15 @@ def r1_7c(S, conv, old=None):
             out.append(_mk(S, conv, rule=rule, fig=fig, claim=claim,
                            source="235" if rule == "R1.7f" else "233", paper=paper, ours="-",
                            err="-", verdict=NOT_REACHED, models="CH mu0 0.2; SH Vc 0.06",
-                           phi="(phi_c, 0.613]", U="0.01", note="R1.7c: " + why))
+                           phi="(phi_c, 0.613]", U="0.01", note="R1.7c: " + why,
+                           old_verdict=old.get(oldk, "-")))
     else:
         on, itxt = _onpoint(ch, sh)
         out.append(_mk(S, conv, ours="at the point" if on else "off-point", err="-",
                        verdict=AGREES if on else DISAGREES, phi=f"{phi_of(ch, conv):.4f}",
                        U="0.01", note=f"{itxt}; seed {ch.get('seed')}; phi_c {pc[0]:.4f} "
                        f"(U = {pc[1]:g})", **kw))
-        out += _series_rows(S, conv, ch, sh, "primary", {}, f"{ch['run']}, {sh['run']}")
+        out += _series_rows(S, conv, ch, sh, "primary", old, f"{ch['run']}, {sh['run']}")
     # the former point: U = 0.1, the quake-quick-U0.1 pair
     prev = [r for r in S.rows if r["campaign"] == "quake-quick-U0.1"]
     pch = [r for r in prev if r["model"] == "CH"]
@@ -1002,11 +1018,12 @@ def phi_bins(rs, conv, n=5):
 
 
 def r1_8b(S, conv, old=None):
-    """R1.8b: quaking only at intermediate slipperiness: per U (0.01, 1) with >= 3 Vc, in
-    every phi bin (five, as Fig. 8) that has a quaking run above phi_c, the smallest and the
-    largest slipperiness tested do not quake."""
+    """R1.8b: quaking only at intermediate slipperiness: per U with >= 3 Vc, in every phi bin
+    (R1.8a.1: the five of Fig. 8) that has a quaking run above phi_c, the smallest and the
+    largest slipperiness tested do not quake. R1.8b.1: judged at U = 0.01 and 1; the U = 100
+    row as written is kept, superseded."""
     out = []
-    for u in (0.01, 1.0):
+    for u in (0.01, 1.0, 100.0):
         allr = sh_quake_rows(S, u)
         rs = [r for r in allr for pc in [_vc_phic(S, r["Vc"], u, conv)]
               if pc is not None and phi_of(r, conv) > pc[0]]
@@ -1017,6 +1034,10 @@ def r1_8b(S, conv, old=None):
                   old_verdict=(old or {}).get(
                       "state diagram: quaking only at intermediate slipperiness", "-")
                   if u == 1.0 else "-")
+        if u == 100.0:
+            # R1.8b.1 (rules.md, Changes): as written R1.8b also selects U = 100, where the
+            # paper has no quaking regime; that row is kept, superseded, counted apart
+            kw["role"] = "superseded by R1.8b.1"
         if len(vcs) < 3:
             out.append(_mk(S, conv, ours=f"{len(vcs)} Vc", err="-", verdict=NOT_REACHED,
                            note=f"needs >= 3 Vc with a phi_c and runs above it at U = {u:g}",
