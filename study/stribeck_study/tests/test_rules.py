@@ -244,3 +244,45 @@ def test_phic_verdict_columns():
     assert out[0].split("\t")[-5:] == ["rule", "paper", "source", "verdict", "status"]
     assert out[1].split("\t")[14:18] == ["R1.2b", "0.630 +- 0.001", "180, 189", "agrees"]
     assert out[2].split("\t")[14] == "R1.2j"
+
+
+def test_two_phi_grid_common_to_every_speed():
+    S = pair_0630()
+    # a speed whose grid lacks 0.59 and 0.62: no phi common to every speed on either side
+    S.rows += [row("CH", 0.001, 0.1, 0.58), row("CH", 0.001, 0.1, 0.60)]
+    d = R.design(S, PAIR["0.630"], "inner")
+    assert d.key_B is None and d.key_A in (0.58, 0.60)
+    assert only(R.r1_4c(S, "inner"), claim="regime B flat, pair 0.630, CH").verdict == \
+        R.NOT_REACHED
+
+
+def test_superseded_rows_are_counted_apart():
+    rows = [row("SH", vc, 100.0, phi, quake=False) for vc in (0.06, 0.6, 6.0)
+            for phi in (0.60, 0.62, 0.64)]
+    S = study(rows, [phic("SH", vc, 1, 0.58) for vc in (0.06, 0.6, 6.0)])
+    r100 = only(R.r1_8b(S, "inner"), U="100")
+    assert r100.verdict == R.DISAGREES and r100.role == "superseded by R1.8b.1"
+    assert R.counts([r100])[R.DISAGREES] == 0
+    assert R.r1_8d(S, "inner")[0].verdict == R.NOT_REACHED      # 9 runs < 10
+
+
+def test_report_rewrites_only_generated_parts(tmp_path):
+    from stribeck_study import report
+    t = tmp_path / "tables"
+    t.mkdir()
+    rows = R.r1_2b(study([], [phic("CH", 0.001, 1, 0.631, 0.004)]), "inner")
+    T.write_claims(rows, t / "claims.tsv")
+    (t / "claims-56a7c85.tsv").write_text("# claim\tpaper\tours\terr\tverdict\tcommand\tnote\n"
+                                          "x\t1\t1\t0\tagrees\tc\tn\n")
+    (t / "phic.tsv").write_text("# model\tmu0\tVc\tlambda_SH\tU\tscene\tN\tconvention\tphi_c\terr\t"
+                                "significance\truns\tprep\tcampaign\trule\tpaper\tsource\tverdict\t"
+                                "status\n")
+    md = tmp_path / "results.md"
+    md.write_text("hand text 1\n<!-- generated: counts -->\nstale\n<!-- end -->\nhand text 2\n")
+    report.rewrite(str(md), str(t))
+    once = md.read_text()
+    assert "stale" not in once and once.startswith("hand text 1\n") and \
+        once.endswith("<!-- end -->\nhand text 2\n")
+    assert "| now, rule set R1 (primary rows: inner, N = 500) | 1 | 0 |" in once
+    report.rewrite(str(md), str(t))
+    assert md.read_text() == once
