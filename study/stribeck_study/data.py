@@ -57,6 +57,14 @@ def read_tsv(path):
     return out
 
 
+def contact_of(r):
+    """``(Kn, gamman)`` of a phic.tsv row (the default where the table predates them)."""
+    try:
+        return float(r.get("Kn", KN_DEFAULT)), float(r.get("gamman", GAMMAN_DEFAULT))
+    except ValueError:
+        return KN_DEFAULT, GAMMAN_DEFAULT
+
+
 def phi_of(r, convention):
     """phi of a row in a convention (inner: between the walls' inner surfaces)."""
     return r["phi_inner"] if convention == "inner" else r["phi"]
@@ -126,11 +134,19 @@ class Study:
     def N(self):
         return SCENE_N[self.scene]
 
-    def phic_row(self, model, value, U, convention):
-        """The phic.tsv row of a material (CH by mu0, SH by Vc) at U, or None."""
+    def phic_rows(self, convention):
+        """The phic.tsv rows of this scene, frictionless packings, the default contact."""
+        return [r for r in self.phic if r["convention"] == convention and
+                r["scene"] == self.scene and r.get("prep", "frictionless") == "frictionless"
+                and contact_of(r) == (KN_DEFAULT, GAMMAN_DEFAULT)]
+
+    def phic_row(self, model, value, U, convention, kn=KN_DEFAULT, gamman=GAMMAN_DEFAULT):
+        """The phic.tsv row of a material (CH by mu0, SH by Vc; contact Kn, gamman) at U,
+        or None."""
         for r in self.phic:
             if r["model"] != model or r["convention"] != convention or \
-                    r["scene"] != self.scene or r.get("prep", "frictionless") != "frictionless":
+                    r["scene"] != self.scene or r.get("prep", "frictionless") != "frictionless" \
+                    or contact_of(r) != (kn, gamman):
                 continue
             v = r["mu0"] if model == "CH" else r["Vc"]
             if math.isclose(float(v), float(value), rel_tol=1e-6) and \
@@ -139,7 +155,7 @@ class Study:
         return None
 
     def phic_value(self, model, value, U, convention):
-        """``(phi_c, err)`` or None (no row, or no phi_c)."""
+        """``(phi_c, err)`` or None (no row, or no phi_c); the default contact."""
         r = self.phic_row(model, value, U, convention)
         if r is None or r["phi_c"] == "-":
             return None

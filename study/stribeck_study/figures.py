@@ -78,8 +78,7 @@ def fig2(S, path):
     fig, (a, b) = PL._figure(2)
     fig.set_size_inches(9, 3.8)
     for ax, model, key in ((a, "CH", "mu0"), (b, "SH", "lambda_SH")):
-        rows = [r for r in S.phic if r["model"] == model and r["convention"] == CONV and
-                r["scene"] == S.scene and r.get("prep") == "frictionless" and r["phi_c"] != "-"]
+        rows = [r for r in S.phic_rows(CONV) if r["model"] == model and r["phi_c"] != "-"]
         for k, u in enumerate(sorted({float(r["U"]) for r in rows})):
             pts = sorted((float(r[key]), float(r["phi_c"]), float(r["err"])) for r in rows
                          if float(r["U"]) == u)

@@ -8,7 +8,7 @@ import os
 import re
 from collections import Counter
 
-from .data import read_tsv
+from .data import contact_of, read_tsv
 from .rules import VERDICTS, Z_MAX
 
 OLD_COUNTS_COMMIT = "56a7c85"
@@ -101,7 +101,8 @@ def phic(ph):
     """phi_c per material and speed, both conventions side by side."""
     by = {}
     for r in ph:
-        k = (r["model"], r["mu0"], r["Vc"], r["U"], r["scene"], r["prep"], r["campaign"])
+        k = (r["model"], r["mu0"], r["Vc"], r["U"], r["scene"], r["prep"], r["campaign"],
+             r.get("Kn", ""), r.get("gamman", ""))
         by.setdefault(k, {})[r["convention"]] = r
 
     def val(r):
@@ -120,6 +121,8 @@ def phic(ph):
         i, c = d.get("inner"), d.get("centre")
         r = i or c
         mat = f"CH mu0 {r['mu0']}" if r["model"] == "CH" else f"SH Vc {r['Vc']}"
+        if contact_of(r) != (1.5e7, 1.5e5):
+            mat += f" (Kn {float(r['Kn']):g}, gamman {float(r['gamman']):g})"
         out.append(f"| {mat} | {r['U']} | {r['N']} | {r['prep']} | {val(i)} | {val(c)} | "
                    f"{r['paper']} ({r['source']}) | {r['rule']} | {i['verdict'] if i else '-'} | "
                    f"{c['verdict'] if c else '-'} | {r['campaign']} |")

@@ -132,11 +132,13 @@ def _mk(S, conv, **kw):
     return Row(**kw)
 
 
-def phic_state(S, model, v, U, conv):
-    """``("found", phi_c, err)``, ``("no-peak", why)`` or ``("missing", why)``."""
-    r = S.phic_row(model, v, U, conv)
+def phic_state(S, model, v, U, conv, contact=None):
+    """``("found", phi_c, err)``, ``("no-peak", why)`` or ``("missing", why)``; ``contact``
+    ``(Kn, gamman)`` when not the default."""
+    r = S.phic_row(model, v, U, conv, *contact) if contact else S.phic_row(model, v, U, conv)
     if r is None:
-        return ("missing", f"no phi_c scan of {mat(model, v)} at U = {U:g} (phic.tsv)")
+        return ("missing", f"no phi_c scan of {mat(model, v)} at U = {U:g}"
+                + (f", Kn {contact[0]:g}, gamman {contact[1]:g}" if contact else "") + " (phic.tsv)")
     if r["phi_c"] != "-":
         return ("found", float(r["phi_c"]), float(r["err"]))
     why = r.get("status", "")
@@ -180,8 +182,8 @@ def r1_1a(S, conv):
     return out
 
 
-def _pull_row(S, conv, rule, fig, claim, model, v, u, pv, old="-", role="primary"):
-    st = phic_state(S, model, v, u, conv)
+def _pull_row(S, conv, rule, fig, claim, model, v, u, pv, old="-", role="primary", contact=None):
+    st = phic_state(S, model, v, u, conv, contact)
     kw = dict(rule=rule, fig=fig, claim=claim, source=pv.line, paper=pv.text(),
               models=mat(model, v), phi="scan", U=f"{u:g}", old_verdict=old, role=role)
     if st[0] == "found":
@@ -266,9 +268,8 @@ def r1_2d(S, conv):
     """R1.2d: every CH phi_c +- 2 se overlaps [0.545, 0.645]."""
     lo, hi, line = P.PHIC_LIMITS
     vals = []
-    for r in S.phic:
-        if r["model"] == "CH" and r["convention"] == conv and r["scene"] == S.scene and \
-                r.get("prep") == "frictionless" and r["phi_c"] != "-":
+    for r in S.phic_rows(conv):
+        if r["model"] == "CH" and r["phi_c"] != "-":
             vals.append((float(r["mu0"]), float(r["U"]), float(r["phi_c"]), float(r["err"])))
     kw = dict(rule="R1.2d", fig="2a", claim="CH phi_c within the limits 0.55 and 0.64",
               source=line, paper=f"[{lo}, {hi}]", models="CH, every mu0", phi="scan",
@@ -283,9 +284,8 @@ def r1_2d(S, conv):
 
 def r1_2e(S, conv):
     """R1.2e: SH phi_c at U = 1 drops as Vc rises, over every Vc with a phi_c."""
-    vcs = sorted({float(r["Vc"]) for r in S.phic if r["model"] == "SH" and
-                  r["scene"] == S.scene and r["convention"] == conv and r["phi_c"] != "-"
-                  and math.isclose(float(r["U"]), 1.0) and r.get("prep") == "frictionless"})
+    vcs = sorted({float(r["Vc"]) for r in S.phic_rows(conv) if r["model"] == "SH" and
+                  r["phi_c"] != "-" and math.isclose(float(r["U"]), 1.0)})
     items = [(f"Vc {v:g}", "SH", v) for v in vcs]
     if not items:
         items = [("Vc 6e-5", "SH", 6e-5), ("Vc 6000", "SH", 6000.0)]
@@ -384,8 +384,7 @@ def r1_2i(S, conv):
 
 def r1_2j(S, conv):
     """R1.2j: phi_c at U = 10, 100: reported, not judged (the paper states none)."""
-    rows = [r for r in S.phic if r["convention"] == conv and r["scene"] == S.scene and
-            r.get("prep") == "frictionless" and float(r["U"]) >= 10]
+    rows = [r for r in S.phic_rows(conv) if float(r["U"]) >= 10]
     found = [r for r in rows if r["phi_c"] != "-"]
     return [_mk(S, conv, rule="R1.2j", fig="8", claim="phi_c at U = 10 and 100", source="248, 253",
                 paper="none stated", ours=f"{len(found)} of {len(rows)} scans with a phi_c",
@@ -403,34 +402,40 @@ def r1_3a(S, conv):
     out = []
     for case, (vc, kn, gn, pv) in sorted(P.TABLE1.items()):
         claim = f"Table 1 case {case}: phi_c of SH Vc {vc:g}, Kn {kn / 1e7:g} MPa"
-        if kn == 1.5e7 and gn == 1.5e5:
-            row = _pull_row(S, conv, "R1.3a", "3", claim, "SH", vc, 1.0, pv)
-        else:
-            row = _mk(S, conv, rule="R1.3a", fig="3", claim=claim, source=pv.line,
-                      paper=pv.text(), ours="-", err="-", verdict=NOT_REACHED,
-                      models=f"SH Vc {vc:g}", phi="scan", U="1",
-                      note=f"no runs with Kn = {kn:g}, gamman = {gn:g} (non-default contact)")
-        out.append(row)
+        out.append(_pull_row(S, conv, "R1.3a", "3", claim, "SH", vc, 1.0, pv,
+                             contact=None if (kn, gn) == (1.5e7, 1.5e5) else (kn, gn)))
     return out
 
 
 def r1_3b(S, conv):
-    """R1.3b: cases 1 and 2, and 3 and 4, share their phi_c: not-reached until both have one
-    (only case 3 runs with the default contact)."""
-    return [_mk(S, conv, rule="R1.3b", fig="3", claim=f"Table 1 cases {a} and {b}: same phi_c",
-                source="173", paper="same phi_c", ours="-", err="-", verdict=NOT_REACHED,
-                models=f"cases {a}, {b}", phi="scan", U="1",
-                note=f"case {b if a == 3 else a} has no runs (non-default contact)"
-                if a == 3 else "cases 1, 2 have no phi_c scan")
-            for a, b in ((1, 2), (3, 4))]
+    """R1.3b: cases 1 and 2, and 3 and 4, share their phi_c: the pull of the difference;
+    not-reached until both cases have one."""
+    out = []
+    for a, b in ((1, 2), (3, 4)):
+        sts = []
+        for case in (a, b):
+            vc, kn, gn, _ = P.TABLE1[case]
+            sts.append(phic_state(S, "SH", vc, 1.0, conv,
+                                  None if (kn, gn) == (1.5e7, 1.5e5) else (kn, gn)))
+        kw = dict(rule="R1.3b", fig="3", claim=f"Table 1 cases {a} and {b}: same phi_c",
+                  source="173", paper="same phi_c", models=f"cases {a}, {b}", phi="scan", U="1")
+        if all(st[0] == "found" for st in sts):
+            d, e = sts[1][1] - sts[0][1], math.hypot(sts[0][2], sts[1][2])
+            out.append(_mk(S, conv, ours=f"{d:+.4f}", err=f(e, ".2g"), verdict=by_pull(d / e),
+                           note=f"pull {d / e:+.2f}", **kw))
+        else:
+            miss = [f"case {c}: {st[-1] if st[0] != 'found' else 'ok'}" for c, st in
+                    zip((a, b), sts) if st[0] != "found"]
+            out.append(_mk(S, conv, ours="-", err="-", verdict=NOT_REACHED,
+                           note="; ".join(miss), **kw))
+    return out
 
 
 def r1_3c(S, conv):
     """R1.3c: the smallest lambda_SH whose phi_c is within 2 se of Vc = 6000's lies in
     [1e-3, 1e-1]; not-reached with fewer than 6 Vc with a phi_c at U = 1."""
-    rows = [r for r in S.phic if r["model"] == "SH" and r["scene"] == S.scene and
-            r["convention"] == conv and r["phi_c"] != "-" and float(r["U"]) == 1.0 and
-            r.get("prep") == "frictionless"]
+    rows = [r for r in S.phic_rows(conv) if r["model"] == "SH" and r["phi_c"] != "-" and
+            float(r["U"]) == 1.0]
     kw = dict(rule="R1.3c", fig="3", claim="phi_c(lambda_SH) reaches the mu0 = 1 value near "
               "lambda 1e-2", source="175, 258", paper="order 1e-2", models="SH, every Vc",
               phi="scan", U="1")

@@ -5,7 +5,7 @@ import math
 
 from . import paper as P
 from . import rules as R
-from .data import CONVENTIONS, read_tsv
+from .data import CONVENTIONS, contact_of, read_tsv
 
 
 def old_verdicts(path):
@@ -31,10 +31,15 @@ def write_claims(rows, path):
             fh.write("\t".join(c.replace("\t", " ") for c in r.cells()) + "\n")
 
 
-def _phic_paper(model, v, U):
-    """``(rule, Value)`` of a phic.tsv row: the pair value (R1.2b) at U <= 1, Table 1's
-    case 2 (R1.3a) for SH Vc 6; None otherwise."""
+def _phic_paper(model, v, U, contact=(1.5e7, 1.5e5)):
+    """``(rule, Value)`` of a phic.tsv row: the pair value (R1.2b) at U <= 1 for the default
+    contact, Table 1's case (R1.3a) for its Vc and contact; None otherwise."""
     if U > 1:
+        return None
+    if model == "SH" and contact != (1.5e7, 1.5e5):
+        for case, (vc, kn, gn, pv) in P.TABLE1.items():
+            if math.isclose(v, vc) and (kn, gn) == contact:
+                return "R1.3a", pv
         return None
     for p in P.PAIRS:
         if (model == "CH" and math.isclose(v, p.mu0)) or (model == "SH" and math.isclose(v, p.vc)):
@@ -60,7 +65,7 @@ def phic_verdict_columns(raw, studies):
         r = dict(zip(hdr, f))
         model, U = r["model"], float(r["U"])
         v = float(r["mu0"] if model == "CH" else r["Vc"])
-        got = _phic_paper(model, v, U)
+        got = _phic_paper(model, v, U, contact_of(r))
         if U >= 10:
             cols = ["R1.2j", "none stated", "248, 253", "- (reported, not judged)"]
         elif r.get("prep", "frictionless") != "frictionless":

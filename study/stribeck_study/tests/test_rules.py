@@ -35,8 +35,9 @@ def row(model, v, U, phi, seed=1, sigma=1e-4, se_rel=0.01, mu=0.3, I=1e-3, quake
     return r
 
 
-def phic(model, v, U, value, err=0.003, conv="inner", status="ok"):
-    return dict(model=model, mu0=str(v if model == "CH" else 1), Vc=str(math.inf if model == "CH"
+def phic(model, v, U, value, err=0.003, conv="inner", status="ok", Kn="1.5e+07",
+          gamman="150000"):
+    return dict(Kn=Kn, gamman=gamman, model=model, mu0=str(v if model == "CH" else 1), Vc=str(math.inf if model == "CH"
                 else v), lambda_SH="inf" if model == "CH" else str(1e-2 * v), U=str(U),
                 scene="quick", N="500", convention=conv, prep="frictionless",
                 phi_c="-" if value is None else str(value), err="-" if value is None else
@@ -286,3 +287,18 @@ def test_report_rewrites_only_generated_parts(tmp_path):
     assert "| now, rule set R1 (primary rows: inner, N = 500) | 1 | 0 |" in once
     report.rewrite(str(md), str(t))
     assert md.read_text() == once
+
+
+def test_table1_cases_by_their_contact():
+    ph = [phic("SH", 0.6, 1, 0.585, 0.004), phic("SH", 0.6, 1, 0.583, 0.004, Kn="1.5e+06"),
+          phic("SH", 6.0, 1, 0.595, 0.004)]
+    S = study([], ph)
+    # the case-1 row (Kn 0.15 MPa) is not the default SH Vc 0.6 (the 0.586 pair)
+    assert only(R.r1_2b(S, "inner"), models="SH Vc 0.6").ours == "0.585"
+    rows = {r.claim.split(":")[0]: r for r in R.r1_3a(S, "inner")}
+    assert rows["Table 1 case 1"].verdict == R.AGREES and rows["Table 1 case 1"].ours == "0.583"
+    assert rows["Table 1 case 2"].verdict == R.DISAGREES          # 0.595 +- 0.004 vs 0.583
+    assert rows["Table 1 case 4"].verdict == R.NOT_REACHED
+    b = {r.claim: r for r in R.r1_3b(S, "inner")}
+    assert b["Table 1 cases 1 and 2: same phi_c"].verdict == R.DISAGREES   # 0.012 +- 0.0057
+    assert b["Table 1 cases 3 and 4: same phi_c"].verdict == R.NOT_REACHED
