@@ -17,6 +17,7 @@
 #include "fix_restart_exact.h"
 #include "pair_gran_hertz_history_stribeck.h"
 #include "pair_gran_hertz_history_stribeck_opt.h"
+#include "pair_granular_stribeck.h"
 
 using namespace LAMMPS_NS;
 
@@ -37,6 +38,23 @@ static Pair *pair_gran_hertz_history_stribeck_opt_creator(LAMMPS *lmp)
 {
   return new PairGranHertzHistoryStribeckOpt(lmp);
 }
+
+#if GS_HAVE_GRANULAR_MODEL
+static Pair *pair_granular_stribeck_creator(LAMMPS *lmp)
+{
+  return new PairGranularStribeck(lmp);
+}
+#else
+// this LAMMPS has no GranularModel: the name is known, but only to say what it needs
+static Pair *pair_granular_stribeck_creator(LAMMPS *lmp)
+{
+  lmp->error->all(FLERR,
+                  "Pair style granular/stribeck needs LAMMPS {} or newer (pair granular's "
+                  "GranularModel); this is LAMMPS {}",
+                  GS_GRANULAR_MODEL_RELEASE, LAMMPS_VERSION);
+  return nullptr;
+}
+#endif
 
 static Compute *compute_contact_fluct_creator(LAMMPS *lmp, int argc, char **argv)
 {
@@ -89,6 +107,20 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "gran/hertz/history/stribeck/opt";
   plugin.info = "gran/hertz/history/stribeck, compute() specialised at compile time v0.1";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_gran_hertz_history_stribeck_opt_creator;
+  (*register_plugin)(&plugin, lmp);
+
+#if GS_HAVE_GRANULAR_MODEL
+  plugin.name = "granular/stribeck";
+  plugin.info = "pair granular with Stribeck (speed-weakening) tangential caps v0.1";
+#else
+  utils::logmesg((LAMMPS *) lmp,
+                 "GRANULAR-STRIBECK: pair style granular/stribeck is not available: it needs "
+                 "LAMMPS {} or newer, this is LAMMPS {}\n",
+                 GS_GRANULAR_MODEL_RELEASE, LAMMPS_VERSION);
+  plugin.name = "granular/stribeck";
+  plugin.info = "not available: needs LAMMPS " GS_GRANULAR_MODEL_RELEASE " or newer";
+#endif
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_granular_stribeck_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";

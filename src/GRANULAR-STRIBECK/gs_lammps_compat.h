@@ -24,6 +24,17 @@
 #define GS_LAMMPS_2022_API 0
 #endif
 
+// pair granular/stribeck derives from pair granular's GranularModel and its tangential
+// sub-model classes (LAMMPS 2023 and later; tested: 4Feb2025, 4Jul2026); before them the
+// style is left out and its name answers with an ERROR naming the version it needs
+#define GS_GRANULAR_MODEL_VERSION 20230615
+#define GS_GRANULAR_MODEL_RELEASE "15Jun2023"
+#if LAMMPS_VERSION_NUMBER >= GS_GRANULAR_MODEL_VERSION
+#define GS_HAVE_GRANULAR_MODEL 1
+#else
+#define GS_HAVE_GRANULAR_MODEL 0
+#endif
+
 #include <string>
 
 namespace LAMMPS_NS {

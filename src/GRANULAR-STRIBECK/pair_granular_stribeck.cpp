@@ -1,0 +1,243 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+   GRANULAR-STRIBECK plugin package; see its README.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   pair granular with the Stribeck friction law of W.-C. Lo and J.-C. Tsai:
+   the tangential sub-model of a type pair caps its force at
+
+     Fscrit = stribeck_mu(mu, vc, vrel) * Fncrit
+
+   instead of mu * Fncrit.  compute() and single() are pair granular's own: stock's
+   tangential sub-model of each model is replaced by the same class with calculate_forces()
+   wrapped (set mu to stribeck_mu(mu0, vc, vrel), the stock calculation, mu back to mu0).
+   vrel is GranularModel::vrel, computed before the tangential model is called.  At
+   vc = inf stribeck_mu returns mu0 itself: stock pair granular digit for digit.
+------------------------------------------------------------------------- */
+
+#include "pair_granular_stribeck.h"
+
+#if GS_HAVE_GRANULAR_MODEL
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "gran_sub_mod_tangential.h"
+#include "granular_model.h"
+#include "stribeck_friction.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+using namespace LAMMPS_NS;
+using namespace Granular_NS;
+using GranularStribeck::stribeck_mu;
+
+static constexpr char STYLE[] = "granular/stribeck";
+static constexpr char SUPPORTED[] =
+    "linear_history, mindlin, mindlin/force, mindlin_rescale, mindlin_rescale/force";
+static constexpr double INF = std::numeric_limits<double>::infinity();
+
+namespace {
+
+// what every capped tangential sub-model adds: its vc and the mu of its coefficients
+
+struct StribeckCap {
+  double vc = INF;
+  double mu0 = 0.0;
+};
+
+// a stock tangential sub-model whose cap takes the Stribeck mu of the contact
+
+template <class Tangential> class Capped : public Tangential, public StribeckCap {
+ public:
+  Capped(GranularModel *gm, LAMMPS *lmp) : Tangential(gm, lmp) {}
+
+  void coeffs_to_local() override
+  {
+    Tangential::coeffs_to_local();
+    mu0 = this->mu;
+  }
+
+  void calculate_forces() override
+  {
+    this->mu = stribeck_mu(mu0, vc, this->gm->vrel);
+    Tangential::calculate_forces();
+    this->mu = mu0;    // get_mu() (twisting marshall) reads mu0, as in stock
+  }
+};
+
+GranSubModTangential *new_capped(const std::string &name, GranularModel *gm, LAMMPS *lmp)
+{
+  if (name == "linear_history") return new Capped<GranSubModTangentialLinearHistory>(gm, lmp);
+  if (name == "mindlin") return new Capped<GranSubModTangentialMindlin>(gm, lmp);
+  if (name == "mindlin/force") return new Capped<GranSubModTangentialMindlinForce>(gm, lmp);
+  if (name == "mindlin_rescale") return new Capped<GranSubModTangentialMindlinRescale>(gm, lmp);
+  if (name == "mindlin_rescale/force")
+    return new Capped<GranSubModTangentialMindlinRescaleForce>(gm, lmp);
+  return nullptr;
+}
+
+bool supported(const std::string &name)
+{
+  return name == "linear_history" || name == "mindlin" || name == "mindlin/force" ||
+      name == "mindlin_rescale" || name == "mindlin_rescale/force";
+}
+
+StribeckCap *cap_of(GranularModel *model)
+{
+  return dynamic_cast<StribeckCap *>(model->tangential_model);
+}
+
+// mixing: the geometric mean, as pair granular mixes the tangential coefficients (mu among
+// them); a frictionless-while-sliding type (vc = 0) makes the pair so
+
+double mix_vc(double vci, double vcj)
+{
+  if (vci == 0.0 || vcj == 0.0) return 0.0;
+  return sqrt(vci * vcj);
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+PairGranularStribeck::PairGranularStribeck(LAMMPS *lmp) : PairGranular(lmp) {}
+
+/* ----------------------------------------------------------------------
+   pair_coeff of pair granular plus the keyword vc VALUE (>= 0 or inf, default inf),
+   anywhere after the normal model; a supported tangential model is capped with it (inf
+   without the keyword), vc with another tangential model is an error
+------------------------------------------------------------------------- */
+
+void PairGranularStribeck::coeff(int narg, char **arg)
+{
+  double vc = INF;
+  int vc_given = 0;
+  std::vector<char *> args;
+  for (int iarg = 0; iarg < narg; iarg++) {
+    if (iarg >= 3 && strcmp(arg[iarg], "vc") == 0) {
+      if (iarg + 1 >= narg)
+        utils::missing_cmd_args(FLERR, std::string("pair_coeff ") + STYLE + " vc", error);
+      if (strcmp(arg[iarg + 1], "inf") == 0)
+        vc = INF;
+      else
+        vc = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(vc >= 0.0))
+        error->all(FLERR, "Illegal pair_coeff {} vc {}: must be >= 0 or inf", STYLE,
+                   arg[iarg + 1]);
+      vc_given = 1;
+      iarg++;
+    } else
+      args.push_back(arg[iarg]);
+  }
+
+  PairGranular::coeff((int) args.size(), args.data());
+
+  // the model pair granular just made: that of the first type pair the command set
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  GranularModel *model = models_list[types_indices[ilo][MAX(jlo, ilo)]];
+
+  const std::string &name = model->tangential_model->name;
+  if (supported(name))
+    cap_tangential(model, vc);
+  else if (vc_given)
+    error->all(FLERR,
+               "Illegal pair_coeff {} vc: tangential model {} has no speed-dependent cap "
+               "(supported: {})",
+               STYLE, name, SUPPORTED);
+}
+
+/* ----------------------------------------------------------------------
+   a type pair without pair_coeff: pair granular mixes the sub-models, then vc is mixed
+------------------------------------------------------------------------- */
+
+double PairGranularStribeck::init_one(int i, int j)
+{
+  const int mixed = (setflag[i][j] == 0);
+  double cutoff = PairGranular::init_one(i, j);
+  if (mixed) {
+    StribeckCap *ci = cap_of(models_list[types_indices[i][i]]);
+    StribeckCap *cj = cap_of(models_list[types_indices[j][j]]);
+    if (ci && cj) cap_tangential(models_list[types_indices[i][j]], mix_vc(ci->vc, cj->vc));
+  }
+  return cutoff;
+}
+
+/* ----------------------------------------------------------------------
+   restart files: pair granular's, then for each model whether its tangential model is
+   capped (int) and its vc (double)
+------------------------------------------------------------------------- */
+
+void PairGranularStribeck::write_restart(FILE *fp)
+{
+  PairGranular::write_restart(fp);
+  for (int n = 0; n < nmodels; n++) {
+    StribeckCap *cap = cap_of(models_list[n]);
+    int capped = cap ? 1 : 0;
+    double vc = cap ? cap->vc : INF;
+    fwrite(&capped, sizeof(int), 1, fp);
+    fwrite(&vc, sizeof(double), 1, fp);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularStribeck::read_restart(FILE *fp)
+{
+  PairGranular::read_restart(fp);
+  for (int n = 0; n < nmodels; n++) {
+    int capped = 0;
+    double vc = INF;
+    if (comm->me == 0) {
+      utils::sfread(FLERR, &capped, sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &vc, sizeof(double), 1, fp, nullptr, error);
+    }
+    MPI_Bcast(&capped, 1, MPI_INT, 0, world);
+    MPI_Bcast(&vc, 1, MPI_DOUBLE, 0, world);
+    if (capped) cap_tangential(models_list[n], vc);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   replace the stock tangential sub-model of a model by its capped twin: same class, same
+   name, coefficients, history slots and svector slots
+------------------------------------------------------------------------- */
+
+void PairGranularStribeck::cap_tangential(GranularModel *model, double vc)
+{
+  GranSubModTangential *stock = model->tangential_model;
+  if (StribeckCap *cap = cap_of(model)) {
+    cap->vc = vc;
+    return;
+  }
+  GranSubModTangential *capped = new_capped(stock->name, model, lmp);
+  if (!capped)
+    error->all(FLERR, "Pair {} cannot cap tangential model {} (supported: {})", STYLE,
+               stock->name, SUPPORTED);
+
+  capped->name = stock->name;
+  capped->allocate_coeffs();
+  for (int k = 0; k < stock->num_coeffs; k++) capped->coeffs[k] = stock->coeffs[k];
+  capped->coeffs_to_local();
+  capped->history_index = stock->history_index;
+  capped->index_svector = stock->index_svector;
+  capped->init();
+  dynamic_cast<StribeckCap *>(capped)->vc = vc;
+
+  model->sub_models[TANGENTIAL] = capped;
+  model->tangential_model = capped;
+  delete stock;
+}
+
+#endif    // GS_HAVE_GRANULAR_MODEL
