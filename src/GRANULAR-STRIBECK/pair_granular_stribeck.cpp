@@ -109,7 +109,12 @@ double mix_vc(double vci, double vcj)
 
 /* ---------------------------------------------------------------------- */
 
-PairGranularStribeck::PairGranularStribeck(LAMMPS *lmp) : PairGranular(lmp) {}
+PairGranularStribeck::PairGranularStribeck(LAMMPS *lmp) : PairGranular(lmp)
+{
+  // the default global cutoff (by the radii): pair granular sets it only in settings(),
+  // which read_restart does not call, so a restarted stock run needs pair_style again
+  PairGranular::settings(0, nullptr);
+}
 
 /* ----------------------------------------------------------------------
    pair_coeff of pair granular plus the keyword vc VALUE (>= 0 or inf, default inf),

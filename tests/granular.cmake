@@ -1,0 +1,50 @@
+# pair granular/stribeck (issue 22): the cap contact by contact, mixing, restart, bad input
+# (gtest on 1 and 2 ranks); stock pair granular digit for digit at vc = inf on a sheared
+# packing, three sub-model combinations, 1 and 2 ranks (granular_stock.sh)
+
+add_executable(test_granular_stribeck test_granular_stribeck.cpp lammps_fixture.cpp)
+target_link_libraries(test_granular_stribeck PRIVATE lammps_lib GTest::gtest)
+target_compile_definitions(test_granular_stribeck PRIVATE GS_PLUGIN="${PLUGIN}")
+add_dependencies(test_granular_stribeck granularstribeckplugin)
+
+if(LAMMPS_VERSION_NUMBER LESS 20230615)
+  # no GranularModel: the style is left out, its name answers with an ERROR
+  add_test(NAME granular_stribeck_needs_newer
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh
+            "Pair style granular/stribeck needs LAMMPS 15Jun2023 or newer"
+            ${LMP_EXE} -nocite -log none -var plugin ${PLUGIN}
+            -in ${CMAKE_CURRENT_SOURCE_DIR}/granular/in.needs-newer)
+  set(_gs_granular_why "pair granular/stribeck needs LAMMPS 15Jun2023 or newer (GranularModel)")
+  foreach(t granular_stribeck_np1 granular_stribeck_np2)
+    add_test(NAME ${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skip.sh "LAMMPS ${LAMMPS_VERSION_NUMBER}: ${_gs_granular_why}")
+    set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+  foreach(combo hertz_mindlin hooke_linear dmt_rescale)
+    foreach(np 1 2)
+      add_test(NAME granular_stock_${combo}_np${np}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skip.sh "LAMMPS ${LAMMPS_VERSION_NUMBER}: ${_gs_granular_why}")
+      set_tests_properties(granular_stock_${combo}_np${np} PROPERTIES SKIP_RETURN_CODE 77)
+    endforeach()
+  endforeach()
+  set_tests_properties(granular_stribeck_needs_newer PROPERTIES ENVIRONMENT "${MPI_ENV}")
+  return()
+endif()
+
+add_test(NAME granular_stribeck_np1 COMMAND test_granular_stribeck)
+add_test(NAME granular_stribeck_np2
+  COMMAND ${MPIEXEC_PROGRAM} -np 2 $<TARGET_FILE:test_granular_stribeck>)
+set_tests_properties(granular_stribeck_np1 granular_stribeck_np2 PROPERTIES ENVIRONMENT "${MPI_ENV}")
+
+foreach(combo hertz_mindlin hooke_linear dmt_rescale)
+  foreach(np 1 2)
+    add_test(NAME granular_stock_${combo}_np${np}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/granular_stock.sh ${LMP_EXE} ${PLUGIN}
+              ${CMAKE_CURRENT_SOURCE_DIR}/granular/in.stock-compare ${combo} ${np})
+    set_tests_properties(granular_stock_${combo}_np${np} PROPERTIES ENVIRONMENT "${MPI_ENV}")
+  endforeach()
+endforeach()
+# newton off, 2 ranks: ghost-atom forces are not sent back, each rank computes its pairs
+add_test(NAME granular_stock_hertz_mindlin_np2_newton_off
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/granular_stock.sh ${LMP_EXE} ${PLUGIN}
+          ${CMAKE_CURRENT_SOURCE_DIR}/granular/in.stock-compare hertz_mindlin 2 off)
+set_tests_properties(granular_stock_hertz_mindlin_np2_newton_off PROPERTIES ENVIRONMENT "${MPI_ENV}")
