@@ -207,3 +207,6 @@ has 4 && for v in ch sh_0.06; do
 done
 
 $PYTHON "$top/bench/table.py" "$work" "$mode"
+
+# pair granular/stribeck against stock pair granular on the same scene (issue 22)
+"$top/bench/granular_stribeck.sh" "$build" "$reps"

@@ -15,7 +15,7 @@ if(LAMMPS_VERSION_NUMBER LESS 20230615)
             ${LMP_EXE} -nocite -log none -var plugin ${PLUGIN}
             -in ${CMAKE_CURRENT_SOURCE_DIR}/granular/in.needs-newer)
   set(_gs_granular_why "pair granular/stribeck needs LAMMPS 15Jun2023 or newer (GranularModel)")
-  foreach(t granular_stribeck_np1 granular_stribeck_np2)
+  foreach(t granular_stribeck_np1 granular_stribeck_np2 granular_example)
     add_test(NAME ${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skip.sh "LAMMPS ${LAMMPS_VERSION_NUMBER}: ${_gs_granular_why}")
     set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77)
   endforeach()
@@ -48,3 +48,8 @@ add_test(NAME granular_stock_hertz_mindlin_np2_newton_off
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/granular_stock.sh ${LMP_EXE} ${PLUGIN}
           ${CMAKE_CURRENT_SOURCE_DIR}/granular/in.stock-compare hertz_mindlin 2 off)
 set_tests_properties(granular_stock_hertz_mindlin_np2_newton_off PROPERTIES ENVIRONMENT "${MPI_ENV}")
+
+# the example deck: at vc inf stock pair granular, digit for digit
+add_test(NAME granular_example
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/granular_example.sh ${LMP_EXE} ${PLUGIN}
+          ${PROJECT_SOURCE_DIR}/examples/granular/in.granular-stribeck 1000)
