@@ -4,8 +4,9 @@
 # Cost of pair granular/stribeck against stock pair granular on the same scene: the paper
 # scene (N = 2000) at phi = 0.64, sheared with hertz + viscoelastic damping + mindlin
 # (bench/in.bench, pair granular and granular_stribeck), from one pre-sheared restart file
-# of pair granular, 1 rank.  Variants: stock pair granular, granular/stribeck at vc inf and
-# at vc 0.06.  REPEATS interleaved rounds (each runs every variant once, in turn); reported:
+# of pair granular, 1 rank.  Variants: stock pair granular, granular/stribeck at vc inf
+# (stock's tangential model kept), at vc 1e30 (the capped model, mu = mu0 on every contact:
+# stock's trajectory, so the cost of the cap alone) and at vc 0.06 (another trajectory).  REPEATS interleaved rounds (each runs every variant once, in turn); reported:
 # the median wall time, Pair time and CPU time of each and the ratio of the medians to
 # stock, with the load average of the machine; and the instructions of the pair compute
 # (valgrind callgrind, 200 steps; CALLGRIND=no skips them), which do not depend on the load.
@@ -40,10 +41,11 @@ out=$work/granular_stribeck.txt
 : > "$out.runs"
 load0=$(cut -d' ' -f1-3 /proc/loadavg)
 for r in $(seq "$reps"); do
-  for v in granular gs_inf gs_0.06; do
+  for v in granular gs_inf gs_1e30 gs_0.06; do
     case $v in
       granular) a=(-var pair granular) ;;
       gs_inf) a=(-var pair granular_stribeck -var vc inf) ;;
+      gs_1e30) a=(-var pair granular_stribeck -var vc 1e30) ;;
       gs_0.06) a=(-var pair granular_stribeck -var vc 0.06) ;;
     esac
     log=runs/log.gs.$v.$r
@@ -62,10 +64,11 @@ load1=$(cut -d' ' -f1-3 /proc/loadavg)
 # inclusive, 200 steps): independent of the load
 : > "$out.ir"
 if command -v valgrind > /dev/null && [ "${CALLGRIND:-yes}" = yes ]; then
-  for v in granular gs_inf gs_0.06; do
+  for v in granular gs_inf gs_1e30 gs_0.06; do
     case $v in
       granular) a=(-var pair granular) ;;
       gs_inf) a=(-var pair granular_stribeck -var vc inf) ;;
+      gs_1e30) a=(-var pair granular_stribeck -var vc 1e30) ;;
       gs_0.06) a=(-var pair granular_stribeck -var vc 0.06) ;;
     esac
     valgrind --tool=callgrind --callgrind-out-file="runs/cg.gs.$v" "$lmp" -nocite -screen none \
@@ -87,14 +90,14 @@ for line in open(runs):
     t.setdefault(v, []).append((float(wall), float(pair), float(cpu)))
 ir = dict(line.split() for line in open(irfile) if len(line.split()) == 2)
 names = {"granular": "stock pair granular", "gs_inf": "granular/stribeck, vc inf",
-         "gs_0.06": "granular/stribeck, vc 0.06"}
+         "gs_1e30": "granular/stribeck, vc 1e30", "gs_0.06": "granular/stribeck, vc 0.06"}
 med = lambda v, k: statistics.median(x[k] for x in t[v])
 print(f"pair granular/stribeck against stock pair granular: paper scene (N 2000) at "
       f"phi 0.64, hertz + mindlin, 1 rank, {steps} steps, median of {reps} interleaved "
       f"rounds; load average {load0} before, {load1} after")
 print(f"{'variant':28s} {'wall s':>7s} {'min-max':>13s} {'ratio':>6s} {'Pair s':>7s} "
       f"{'ratio':>6s} {'CPU s':>7s} {'min-max':>13s} {'ratio':>6s} {'Ir pair':>12s} {'ratio':>6s}")
-for v in ["granular", "gs_inf", "gs_0.06"]:
+for v in ["granular", "gs_inf", "gs_1e30", "gs_0.06"]:
     w = [x[0] for x in t[v]]
     c = [x[2] for x in t[v]]
     irs = (f"{int(ir[v]):12d} {int(ir[v]) / int(ir['granular']):6.4f}"

@@ -7,9 +7,11 @@
 #   absent  pair_style granular/stribeck, no vc keyword
 #   inf     pair_style granular/stribeck, vc inf on every pair_coeff; phase 2 without
 #           pair_style again after read_restart (stock needs it: its global cutoff is unset)
+#   big     pair_style granular/stribeck, vc 1e30: the capped tangential models, with
+#           stribeck_mu() = mu0 on every contact (at inf the style keeps stock's models)
 #   finite  pair_style granular/stribeck, vc 0.05: must differ from stock
 # Thermo (ke, the six pair virial components, %.17g) and the dump of every atom (x, v, f,
-# omega, torque, %.17g) of both phases must be identical to stock's for absent and inf.
+# omega, torque, %.17g) of both phases must be identical to stock's for absent, inf, big.
 set -u
 lmp=$1 plugin=$2 deck=$3 combo=$4 np=$5 newton=${6:-on}
 work=$(mktemp -d)
@@ -29,6 +31,7 @@ for phase in 1 2; do
   run stock $phase granular "" yes
   run absent $phase granular/stribeck "" yes
   run inf $phase granular/stribeck "vc inf" no
+  run big $phase granular/stribeck "vc 1e30" yes
   run finite $phase granular/stribeck "vc 0.05" yes
 done
 
@@ -38,7 +41,7 @@ for phase in 1 2; do
   [ "$lines" -ge 9 ] || fail "phase $phase: only $lines thermo lines"
   # the scene has contacts: a pair virial that is not zero
   awk 'NR>2 && $4 != 0 {n++} END {exit !(n > 0)}' stock.$phase.thermo || fail "no pair virial"
-  for v in absent inf; do
+  for v in absent inf big; do
     cmp -s stock.$phase.thermo $v.$phase.thermo \
       || { diff stock.$phase.thermo $v.$phase.thermo | head -4; fail "$v phase $phase: thermo differs"; }
     cmp -s stock.phase$phase.dump $v.phase$phase.dump \
@@ -47,6 +50,6 @@ for phase in 1 2; do
   cmp -s stock.phase$phase.dump finite.phase$phase.dump && fail "vc 0.05 phase $phase: same as stock"
 done
 n=$(sed -n 4p stock.phase2.dump)
-echo "ok: $combo on $np rank(s), newton $newton: vc absent and vc inf identical to stock pair granular" \
+echo "ok: $combo on $np rank(s), newton $newton: vc absent, vc inf, vc 1e30 identical to stock pair granular" \
   "(thermo ke and pair virial, dump of x v f omega torque of $n atoms, %.17g; phase 1 and after" \
   "read_restart); vc 0.05 differs"

@@ -152,18 +152,22 @@ TEST_P(Cap, ContactByContact)
   }
 }
 
-// vc inf and no vc keyword: stock pair granular's forces and torques, to the last bit
+// vc inf, no vc keyword (both: stock's tangential model) and vc 1e30 (the capped model,
+// mu = mu0 on every contact): stock pair granular's forces and torques, to the last bit
 TEST_P(Cap, StockAtInf)
 {
   const auto &t = GetParam();
   AtomState ref;
-  for (const char *variant : {"stock", "absent", "inf"}) {
+  for (const char *variant : {"stock", "absent", "inf", "1e30"}) {
     LammpsRun lmp;
     setup_chain(lmp, 0.5, 4.0);
     load(lmp);
     const bool stock = std::string(variant) == "stock";
     lmp.command(std::string("pair_style ") + (stock ? "granular" : "granular/stribeck") + "\n" +
-                coeff("* *", t, 0.5, std::string(variant) == "inf" ? INF : NAN) +
+                coeff("* *", t, 0.5,
+                      std::string(variant) == "inf"    ? INF
+                          : std::string(variant) == "1e30" ? 1e30
+                                                           : NAN) +
                 "\nrun 1000");
     auto s = gather_atoms(lmp);
     if (stock) {

@@ -16,8 +16,10 @@
    instead of mu * Fncrit.  compute() and single() are pair granular's own: stock's
    tangential sub-model of each model is replaced by the same class with calculate_forces()
    wrapped (set mu to stribeck_mu(mu0, vc, vrel), the stock calculation, mu back to mu0).
-   vrel is GranularModel::vrel, computed before the tangential model is called.  At
-   vc = inf stribeck_mu returns mu0 itself: stock pair granular digit for digit.
+   vrel is GranularModel::vrel, computed before the tangential model is called.  Where vc
+   is inf (the default) the stock sub-model is kept: stock pair granular's own code; at any
+   finite vc above every sliding speed stribeck_mu returns mu0 itself, again stock's
+   numbers digit for digit.
 ------------------------------------------------------------------------- */
 
 #include "pair_granular_stribeck.h"
@@ -96,6 +98,13 @@ StribeckCap *cap_of(GranularModel *model)
   return dynamic_cast<StribeckCap *>(model->tangential_model);
 }
 
+// vc of a model: that of its cap, inf where the tangential model is stock's
+double vc_of(GranularModel *model)
+{
+  StribeckCap *cap = cap_of(model);
+  return cap ? cap->vc : INF;
+}
+
 // mixing: the geometric mean, as pair granular mixes the tangential coefficients (mu among
 // them); a frictionless-while-sliding type (vc = 0) makes the pair so
 
@@ -118,8 +127,8 @@ PairGranularStribeck::PairGranularStribeck(LAMMPS *lmp) : PairGranular(lmp)
 
 /* ----------------------------------------------------------------------
    pair_coeff of pair granular plus the keyword vc VALUE (>= 0 or inf, default inf),
-   anywhere after the normal model; a supported tangential model is capped with it (inf
-   without the keyword), vc with another tangential model is an error
+   anywhere after the normal model; a supported tangential model is capped with a finite
+   vc (at inf it stays stock's), vc with another tangential model is an error
 ------------------------------------------------------------------------- */
 
 void PairGranularStribeck::coeff(int narg, char **arg)
@@ -154,9 +163,9 @@ void PairGranularStribeck::coeff(int narg, char **arg)
   GranularModel *model = models_list[types_indices[ilo][MAX(jlo, ilo)]];
 
   const std::string &name = model->tangential_model->name;
-  if (supported(name))
-    cap_tangential(model, vc);
-  else if (vc_given)
+  if (supported(name)) {
+    if (vc < INF) cap_tangential(model, vc);
+  } else if (vc_given)
     error->all(FLERR,
                "Illegal pair_coeff {} vc: tangential model {} has no speed-dependent cap "
                "(supported: {})",
@@ -172,9 +181,10 @@ double PairGranularStribeck::init_one(int i, int j)
   const int mixed = (setflag[i][j] == 0);
   double cutoff = PairGranular::init_one(i, j);
   if (mixed) {
-    StribeckCap *ci = cap_of(models_list[types_indices[i][i]]);
-    StribeckCap *cj = cap_of(models_list[types_indices[j][j]]);
-    if (ci && cj) cap_tangential(models_list[types_indices[i][j]], mix_vc(ci->vc, cj->vc));
+    GranularModel *model = models_list[types_indices[i][j]];
+    const double vc =
+        mix_vc(vc_of(models_list[types_indices[i][i]]), vc_of(models_list[types_indices[j][j]]));
+    if (supported(model->tangential_model->name) && vc < INF) cap_tangential(model, vc);
   }
   return cutoff;
 }
@@ -216,7 +226,7 @@ void PairGranularStribeck::read_restart(FILE *fp)
 
 /* ----------------------------------------------------------------------
    replace the stock tangential sub-model of a model by its capped twin: same class, same
-   name, coefficients, history slots and svector slots
+   name, coefficients, history slots and svector slots (a capped one: set its vc)
 ------------------------------------------------------------------------- */
 
 void PairGranularStribeck::cap_tangential(GranularModel *model, double vc)

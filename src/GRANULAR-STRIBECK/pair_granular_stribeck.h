@@ -27,6 +27,7 @@ namespace LAMMPS_NS {
 // pair granular whose tangential sub-models (linear_history, mindlin, mindlin/force,
 // mindlin_rescale, mindlin_rescale/force) cap the tangential force at
 // stribeck_mu(mu, vc, vrel) * Fncrit instead of mu * Fncrit; pair_coeff keyword vc
+// (default inf: the stock sub-model itself)
 
 class PairGranularStribeck : public PairGranular {
  public:
