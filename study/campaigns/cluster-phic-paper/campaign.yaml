@@ -1,0 +1,22 @@
+# converted from campaign.def by study/workflow/campaign.py convert
+# For a cluster (issue 13 item 6; issue 12's Figs. 1-2 at the paper's size and speeds): phi_c
+# of the paper's eight materials in the paper scene (N = 2000) at U = 0.01 and 1 cm/s, the
+# two speeds of the paper's Figs. 1-2, three seeds. Not run here: see `study/scripts/campaign
+# cost` in study/results.md ("For a cluster").
+#   study/scripts/campaign slurm study/campaigns/cluster-phic-paper/campaign.def --submit --sbatch "--time=24:00:00"
+scene: paper
+phi: ["0.545:0.65:0.005"]
+seeds: [1, 2, 3]
+U: [0.01, 1]
+strain_transient: 0.2
+strain_sample: 0.8
+
+materials:
+  ch-mu0.001: {model: ch, mu0: 0.001}
+  ch-mu0.2: {model: ch, mu0: 0.2}
+  ch-mu0.5: {model: ch, mu0: 0.5}
+  ch-mu1: {model: ch, mu0: 1.0}
+  sh-vc6e-5: {model: sh, mu0: 1, Vc: 6e-5}
+  sh-vc0.06: {model: sh, mu0: 1, Vc: 0.06}
+  sh-vc0.6: {model: sh, mu0: 1, Vc: 0.6}
+  sh-vc6000: {model: sh, mu0: 1, Vc: 6000}

@@ -1,0 +1,346 @@
+"""A campaign definition (study/campaigns/NAME/campaign.yaml): read, checked, expanded into runs.
+
+Used by the Snakefile (study/workflow/Snakefile) and by its scripts; also a command:
+
+    python3 study/workflow/campaign.py check DIR|YAML      check it, print the number of runs
+    python3 study/workflow/campaign.py list DIR|YAML       one line per run: NAME done|pending
+    python3 study/workflow/campaign.py cost DIR|YAML [--dt S] [--us U]   pending core-hours
+    python3 study/workflow/campaign.py convert DEF [YAML]  campaign.def (the bash runner's) -> YAML
+
+The checks: study/workflow/campaign.schema.yaml (structure, keys, kinds of value), then the
+numeric bounds here. Every scalar is kept as written (YAML BaseLoader): the names of runs
+and packings are made of the definition's own spelling, as study/scripts/campaign makes them,
+so that a campaign's rows are the same whichever of the two runs it.
+One name per parameter from definition to table: the keys are the names of the columns of
+runs.tsv (U, Vc, mu0, Kn, gamman, phi, seed); the deck's own variable names (in.shear -var
+vc, -var kn; in.prepare -var muprep, -var vcprep) are written in one place, deck_vars().
+"""
+
+import os
+import re
+import sys
+
+import yaml
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCHEMA = os.path.join(HERE, "campaign.schema.yaml")
+NUM = re.compile(r"^[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?$")
+LIST_KEYS = ("phi", "seeds", "U")
+
+
+class CampaignError(Exception):
+    """A malformed definition: the message says where and what."""
+
+
+class _Map(dict):
+    """A mapping that remembers the line of each key."""
+    lines = None
+
+
+class _Loader(yaml.BaseLoader):
+    """YAML with every scalar as text and duplicate keys refused."""
+
+
+def _mapping(loader, node):
+    out = _Map()
+    out.lines = {}
+    for knode, vnode in node.value:
+        key = loader.construct_object(knode, deep=True)
+        line = knode.start_mark.line + 1
+        if key in out:
+            inside = getattr(loader, "_gs_in_materials", False)
+            raise CampaignError(f":{line}: material {key} defined twice" if inside
+                                else f":{line}: key {key} given twice")
+        if key == "materials":
+            loader._gs_in_materials = True
+        try:
+            out[key] = loader.construct_object(vnode, deep=True)
+        finally:
+            if key == "materials":
+                loader._gs_in_materials = False
+        out.lines[key] = line
+    return out
+
+
+_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping)
+
+
+def _num(x):
+    return float("inf") if x == "inf" else float(x)
+
+
+def _fmt(x):
+    """A number as awk's printf "%.10g" prints it (study/scripts/campaign)."""
+    return "%.10g" % x
+
+
+def expand_phi(items, where):
+    """phi list: numbers and ranges A:B:STEP (both ends included), sorted, unique."""
+    out = []
+    for item in items:
+        if ":" in item:
+            parts = item.split(":")
+            if len(parts) != 3 or not all(NUM.match(p) for p in parts) or float(parts[2]) <= 0:
+                raise CampaignError(f"{where}phi range '{item}': want A:B:STEP")
+            a, b, s = (float(p) for p in parts)
+            n = int((b - a) / s + 1e-6)
+            out += [float(_fmt(a + i * s)) for i in range(n + 1)]
+        else:
+            out.append(float(item))
+    if not out:
+        raise CampaignError(f"{where}empty phi list")
+    return [_fmt(x) for x in sorted(set(float(_fmt(x)) for x in out))]
+
+
+def _schema_errors(doc):
+    import jsonschema
+    with open(SCHEMA) as f:
+        schema = yaml.safe_load(f)
+    known = list(schema["properties"])
+    errors = sorted(jsonschema.Draft7Validator(schema).iter_errors(doc),
+                    key=lambda e: [str(p) for p in e.absolute_path])
+    for e in errors:
+        path = list(e.absolute_path)
+        parent = doc
+        for p in path[:-1]:
+            parent = parent[p]
+        line = ""
+        if isinstance(parent, _Map) and path and path[-1] in parent.lines:
+            line = f":{parent.lines[path[-1]]}"
+        where = ".".join(str(p) for p in path)
+        if path[:1] == ["materials"] and len(path) >= 2:
+            where = f"material {path[1]}" + "".join(f" {p}" for p in path[2:])
+        if e.validator == "additionalProperties":
+            extra = [k for k in e.instance if k not in e.schema.get("properties", {})]
+            lines = getattr(e.instance, "lines", None) or {}
+            k = extra[0]
+            ln = f":{lines[k]}" if k in lines else line
+            choices = " ".join(e.schema.get("properties", {}))
+            if path == []:
+                yield f"{ln}: unknown key '{k}' (known: {' '.join(known)})"
+            else:
+                yield f"{ln}: {where}: unknown key '{k}' ({choices})"
+        elif e.validator == "required":
+            k = re.match(r"'([^']*)'", e.message).group(1)
+            if path == [] and k == "materials":
+                yield ": no material (materials: NAME: {model: ch|sh, mu0: X, ...})"
+            elif path == []:
+                yield f": missing key '{k}'"
+            elif k == "model":
+                yield f": {where}: model: ch|sh missing"
+            else:
+                yield f": {where}: {k}: missing"
+        elif e.validator == "enum":
+            yield f"{line}: {where} {e.instance}: must be {' or '.join(e.validator_value)}"
+        elif e.validator in ("pattern", "minItems", "minProperties") and "message" in e.schema:
+            if e.validator == "pattern" and path[:1] == ["seeds"]:
+                where = "seed"
+            yield f"{line}: {where} '{e.instance}': {e.schema['message']}" \
+                if e.validator == "pattern" else f"{line}: {e.schema['message']}"
+        elif e.validator == "type":
+            yield f"{line}: {where}: want {e.validator_value}, not '{e.instance}'"
+        else:
+            yield f"{line}: {where}: {e.message}"
+
+
+def load(path):
+    """The campaign of DIR/campaign.yaml (or of the YAML file PATH), checked and expanded.
+
+    Returns a dict: name, dir, table, quakes, def (the definition as read), runs (a list of
+    dicts name, material, U, phi, seed, packing, shear, prepare, in definition order),
+    restart_every (0 where vars sets a tolerance), keep, scene. Raises CampaignError."""
+    yml = os.path.join(path, "campaign.yaml") if os.path.isdir(path) else path
+    cdir = os.path.dirname(os.path.abspath(yml))
+    if not os.path.isfile(yml):
+        raise CampaignError(f"{yml}: no campaign definition")
+    try:
+        with open(yml) as f:
+            doc = yaml.load(f, Loader=_Loader)
+    except CampaignError as e:
+        raise CampaignError(f"{yml}{e}") from None
+    except yaml.YAMLError as e:
+        raise CampaignError(f"{yml}: not YAML: {e}") from None
+    if not isinstance(doc, dict):
+        raise CampaignError(f"{yml}: want a mapping of KEY: VALUE, not {type(doc).__name__}")
+    for k in LIST_KEYS:   # a single value or a text of values: a list of them
+        if isinstance(doc.get(k), str):
+            doc[k] = doc[k].replace(",", " ").split()
+    for m in (doc.get("materials") or {}).values() if isinstance(doc.get("materials"), dict) else ():
+        if isinstance(m, dict) and isinstance(m.get("phi"), str):
+            m["phi"] = m["phi"].replace(",", " ").split()
+    if doc.get("materials") == "":
+        doc["materials"] = _Map()
+    errs = list(_schema_errors(doc))
+    if errs:
+        raise CampaignError("\n".join(f"{yml}{e}" for e in errs))
+    w = f"{yml}: "
+
+    def bound(what, v, lo, strict):
+        x = _num(v)
+        if (x <= lo) if strict else (x < lo):
+            raise CampaignError(f"{w}{what} '{v}': must be a number {'>' if strict else '>='} {lo:g}")
+    for u in doc["U"]:
+        bound("U", u, 0, True)
+    for k in ("strain_transient", "strain_sample"):
+        bound(k, doc[k], 0, False)
+    bound("strain_sample", doc["strain_sample"], 0, True)
+    restart_every = doc.get("restart_every", "0.1")
+    if _num(restart_every) < 0:
+        raise CampaignError(f"{w}restart_every '{restart_every}': must be a strain >= 0 (0: no restart files)")
+    vars_ = doc.get("vars", "")
+    tol = re.search(r"(^|\s)-var\s+tol\s+(\S+)", vars_)
+    if tol and NUM.match(tol.group(2)) and float(tol.group(2)) > 0 and _num(restart_every) > 0:
+        restart_every = "0"   # in.shear writes no restart files for a stop by precision
+    phi_all = expand_phi(doc["phi"], w)
+    scene, prep = doc["scene"], doc.get("prep", "frictionless")
+    runs = []
+    for m, mat in doc["materials"].items():
+        mw = f"{w}material {m}: "
+        bound_m = lambda k, v, lo, strict: bound(f"material {m}: {k}", v, lo, strict)  # noqa: E731
+        if _num(mat["mu0"]) < 0:
+            raise CampaignError(f"{mw}mu0 {mat['mu0']}: must be >= 0")
+        for k in ("Kn", "kt", "gamman"):
+            if k in mat:
+                bound_m(k, mat[k], 0, True)
+        if mat["model"] == "sh" and "Vc" not in mat:
+            raise CampaignError(f"{mw}SH needs Vc")
+        if mat["model"] == "ch" and "Vc" in mat:
+            raise CampaignError(f"{mw}Vc is for model sh only")
+        if "Vc" in mat and _num(mat["Vc"]) < 0:
+            raise CampaignError(f"{mw}Vc {mat['Vc']}: must be >= 0 or inf")
+        shear, prepare, suffix = deck_vars(mat)
+        phis = expand_phi(mat["phi"], mw) if "phi" in mat else phi_all
+        for u in doc["U"]:
+            for phi in phis:
+                for seed in doc["seeds"]:
+                    runs.append(dict(
+                        name=f"{m}_U{u}_phi{phi}_seed{seed}", material=m, U=u, phi=phi, seed=seed,
+                        packing=f"{scene}_phi{phi}_seed{seed}" + (suffix if prep == "own" else ""),
+                        shear=f"{shear} -var U {u} -var strain_transient {doc['strain_transient']}"
+                              f" -var strain_sample {doc['strain_sample']} {vars_}",
+                        prepare=f"-var scene {scene} -var phi {phi} -var seed {seed} "
+                                + (prepare if prep == "own" else "")))
+    names = [r["name"] for r in runs]
+    if len(set(names)) != len(names):
+        dup = sorted(n for n in set(names) if names.count(n) > 1)[0]
+        raise CampaignError(f"{w}run {dup} named twice (a phi listed twice in another spelling?)")
+    return dict(name=os.path.basename(cdir), dir=cdir, yaml=yml, table=os.path.join(cdir, "runs.tsv"),
+                quakes=os.path.join(cdir, "quakes.tsv"), definition=doc, runs=runs, scene=scene,
+                prep=prep, keep=doc.get("keep", "none"), restart_every=restart_every,
+                strain=float(doc["strain_transient"]) + float(doc["strain_sample"]))
+
+
+def deck_vars(mat):
+    """(in.shear arguments, in.prepare arguments, packing-name suffix) of a material: the one
+    place where the definition's names meet the decks' (Vc -> -var vc, Kn -> -var kn)."""
+    deck = {"Kn": "kn", "kt": "kt", "gamman": "gamman"}
+    extra = "".join(f" -var {deck[k]} {v}" for k, v in mat.items() if k in deck)
+    if mat["model"] == "sh":
+        return (f"-var model sh -var mu0 {mat['mu0']} -var vc {mat['Vc']}{extra}",
+                f"-var prepmodel sh -var muprep {mat['mu0']} -var vcprep {mat['Vc']}",
+                f"_mu{mat['mu0']}_vc{mat['Vc']}")
+    return f"-var model ch -var mu0 {mat['mu0']}{extra}", f"-var muprep {mat['mu0']}", f"_mu{mat['mu0']}"
+
+
+def done_runs(table):
+    """Names of the runs with a row in the table (runs.tsv)."""
+    if not os.path.isfile(table):
+        return set()
+    with open(table) as f:
+        return {ln.split("\t", 1)[0] for ln in f if ln.strip() and not ln.startswith("#")}
+
+
+def pending(camp):
+    done = done_runs(camp["table"])
+    return [r for r in camp["runs"] if r["name"] not in done]
+
+
+def cost(camp, runs, dt=3.6e-5, us=0.2):
+    """Core-hours of runs: steps = strain * Z0/phi / (U dt), Z0 = 10.786 cm/phi (both
+    scenes), atoms = 550 (quick) or 2200 (paper), us microseconds per atom-step."""
+    atoms = 2200 if camp["scene"] == "paper" else 550
+    return sum(camp["strain"] * (10.786 / float(r["phi"])) / (float(r["U"]) * dt) * atoms * us * 1e-6 / 3600
+               for r in runs)
+
+
+def cost_line(camp, dt=3.6e-5, us=0.2):
+    p = pending(camp)
+    return (f"campaign {camp['name']}: {len(camp['runs'])} runs, {len(p)} pending, "
+            f"{cost(camp, p, dt, us):.3g} core-hours at dt = {dt:g} s, {us:g} us per atom-step")
+
+
+# ---- the bash runner's campaign.def, converted ------------------------------------------
+
+def convert(def_path):
+    """The YAML text of a campaign.def: the same keys, comments kept, materials as a mapping."""
+    out, seen_mat = [], False
+    rename = {"vc": "Vc", "kn": "Kn"}
+    for raw in open(def_path):
+        line, _, comment = raw.rstrip("\n").partition("#")
+        comment = ("#" + comment) if _ else ""
+        if not line.strip():
+            out.append(raw.rstrip())
+            continue
+        key, _, val = line.partition("=")
+        key, val = key.strip(), val.strip()
+        c = f"  {comment}" if comment else ""
+        if key.startswith("material "):
+            if not seen_mat:
+                out.append("materials:")
+                seen_mat = True
+            m = key[len("material "):].strip()
+            kv = []
+            for item in val.split():
+                k, _, v = item.partition("=")
+                k = rename.get(k, k)
+                if k == "phi":
+                    v = "[" + ", ".join(_scalar(x) for x in v.split(",")) + "]"
+                kv.append(f"{k}: {v}")
+            out.append(f"  {m}: {{{', '.join(kv)}}}{c}")
+        elif key in LIST_KEYS:
+            out.append(f"{key}: [{', '.join(_scalar(x) for x in val.split())}]{c}")
+        elif key == "vars":
+            out.append(f"vars: \"{val}\"{c}")
+        else:
+            out.append(f"{key}: {val}{c}")
+    return "\n".join(out).rstrip("\n") + "\n"
+
+
+def _scalar(x):
+    return f'"{x}"' if ":" in x else x
+
+
+def main(argv):
+    if len(argv) < 2 or argv[0] not in ("check", "list", "cost", "convert"):
+        print(__doc__.split("\n\n")[1], file=sys.stderr)
+        return 2
+    if argv[0] == "convert":
+        text = f"# converted from {os.path.basename(argv[1])} by study/workflow/campaign.py convert\n" \
+            + convert(argv[1])
+        if len(argv) > 2:
+            with open(argv[2], "w") as f:
+                f.write(text)
+        else:
+            sys.stdout.write(text)
+        return 0
+    try:
+        camp = load(argv[1])
+    except CampaignError as e:
+        print("\n".join(f"campaign: ERROR: {ln}" for ln in str(e).splitlines()), file=sys.stderr)
+        return 2
+    if argv[0] == "check":
+        mats = len(camp["definition"]["materials"])
+        print(f"campaign {camp['name']}: {mats} materials, {len(camp['runs'])} runs, "
+              f"{len(pending(camp))} pending (table {camp['table']})")
+    elif argv[0] == "list":
+        done = done_runs(camp["table"])
+        for r in camp["runs"]:
+            print(r["name"], "done" if r["name"] in done else "pending")
+    else:
+        opts = dict(zip(argv[2::2], argv[3::2]))
+        print(cost_line(camp, float(opts.get("--dt", 3.6e-5)), float(opts.get("--us", 0.2))))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
