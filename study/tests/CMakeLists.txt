@@ -3,6 +3,8 @@
 # read-only folders, Slurm. Added by tests/CMakeLists.txt when study/ is there; they use
 # the package's build (LMP_EXE, PLUGIN, MPI_ENV of tests/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/campaigns.cmake)
+# the Snakemake workflow that replaces it (study/workflow)
+include(${CMAKE_CURRENT_SOURCE_DIR}/workflow.cmake)
 
 # the campaign runner: kill and resume from a restart file, read-only and full folders
 # (tmpfs mounts: skipped with the reason where they cannot be made, e.g. not root)

@@ -1,0 +1,54 @@
+# The study's Snakemake workflow (study/workflow; study/tests/workflow.sh says what each
+# case checks). Needs snakemake (study/workflow/install-deps.sh).
+set(_wf ${CMAKE_CURRENT_SOURCE_DIR}/workflow.sh)
+set(_wf_dir ${CMAKE_CURRENT_BINARY_DIR}/workflow_configs)
+set(_wf_ok "scene: quick\nphi: [0.58, 0.62]\nseeds: [1]\nU: [100]\nstrain_transient: 0.02\nstrain_sample: 0.05\n")
+set(_wf_a "materials:\n  a: {model: ch, mu0: 0.2}\n")
+
+# gs_workflow_error(NAME REGEX TEXT): the campaign.yaml TEXT is refused with an ERROR
+# matching REGEX, by snakemake -n, snakemake --cores 1 and campaign.py check; nothing starts
+function(gs_workflow_error name regex text)
+  file(WRITE ${_wf_dir}/${name}.yaml "${text}")
+  add_test(NAME workflow_error_${name} COMMAND ${_wf} ${CMAKE_BINARY_DIR} error "${regex}" ${_wf_dir}/${name}.yaml)
+endfunction()
+
+# today's cases of campaign.def (campaigns.cmake), in the YAML of study/workflow
+gs_workflow_error(no_material "no material" "${_wf_ok}")
+gs_workflow_error(missing_key "missing key 'seeds'"
+  "scene: quick\nphi: [0.6]\nU: [1]\nstrain_transient: 0\nstrain_sample: 1\n${_wf_a}")
+gs_workflow_error(unknown_key ":3: unknown key 'speed'" "scene: quick\nphi: [0.6]\nspeed: 1\n")
+string(REPLACE "quick" "big" _wf_bad_scene "${_wf_ok}")
+gs_workflow_error(bad_scene "scene big: must be quick or paper" "${_wf_bad_scene}${_wf_a}")
+gs_workflow_error(bad_range "phi range '0.6:x:0.01': want A:B:STEP"
+  "${_wf_ok}materials:\n  a: {model: ch, mu0: 0.2, phi: [\"0.6:x:0.01\"]}\n")
+gs_workflow_error(vc_for_ch "material a: Vc is for model sh only"
+  "${_wf_ok}materials:\n  a: {model: ch, mu0: 0.2, Vc: 0.06}\n")
+gs_workflow_error(sh_without_vc "material b: SH needs Vc" "${_wf_ok}materials:\n  b: {model: sh, mu0: 1}\n")
+gs_workflow_error(negative_mu "material a: mu0 -1: must be >= 0" "${_wf_ok}materials:\n  a: {model: ch, mu0: -1}\n")
+gs_workflow_error(twice ":9: material a defined twice"
+  "${_wf_ok}materials:\n  a: {model: ch, mu0: 0.2}\n  a: {model: ch, mu0: 0.5}\n")
+gs_workflow_error(bad_seed "seed 'x': must be a whole number >= 1"
+  "scene: quick\nphi: [0.6]\nseeds: [1, x]\nU: [1]\nstrain_transient: 0\nstrain_sample: 1\n${_wf_a}")
+gs_workflow_error(zero_U "U '0': must be a number > 0"
+  "scene: quick\nphi: [0.6]\nseeds: [1]\nU: [0]\nstrain_transient: 0\nstrain_sample: 1\n${_wf_a}")
+gs_workflow_error(bad_keep "keep dumps: must be none or series" "${_wf_ok}keep: dumps\n${_wf_a}")
+gs_workflow_error(bad_restart_every "restart_every '-1': must be a strain >= 0" "${_wf_ok}restart_every: -1\n${_wf_a}")
+# and those of YAML and of the one name per parameter (the table's Vc and Kn, not vc, kn)
+gs_workflow_error(key_twice ":4: key U given twice" "scene: quick\nphi: [0.6]\nU: [1]\nU: [2]\n")
+gs_workflow_error(not_yaml "not YAML" "scene: quick\nphi: [0.6\n")
+gs_workflow_error(old_name_vc "material b: unknown key 'vc'" "${_wf_ok}materials:\n  b: {model: sh, mu0: 1, vc: 0.06}\n")
+string(REPLACE "0.05" "fast" _wf_nan "${_wf_ok}")
+gs_workflow_error(not_a_number "strain_sample 'fast': must be a number" "${_wf_nan}${_wf_a}")
+
+# the tiny campaign through snakemake and through study/scripts/campaign, row for row (its
+# tables are the fixture of the Slurm case); kill -9 and resume; a fresh clone has nothing to do
+add_test(NAME workflow_equal COMMAND ${_wf} ${CMAKE_BINARY_DIR} equal)
+set_tests_properties(workflow_equal PROPERTIES FIXTURES_SETUP workflow_tiny)
+add_test(NAME workflow_kill_resume COMMAND ${_wf} ${CMAKE_BINARY_DIR} kill)
+add_test(NAME workflow_fresh_clone COMMAND ${_wf} ${CMAKE_BINARY_DIR} clone)
+# the same tiny campaign with the Slurm profile on a single-node Slurm (77: skipped, why)
+add_test(NAME workflow_slurm COMMAND ${_wf} ${CMAKE_BINARY_DIR} slurm)
+set_tests_properties(workflow_slurm PROPERTIES FIXTURES_REQUIRED workflow_tiny SKIP_RETURN_CODE 77)
+set_tests_properties(workflow_equal workflow_kill_resume workflow_slurm PROPERTIES
+  ENVIRONMENT "${MPI_ENV}" RUN_SERIAL TRUE TIMEOUT 900)
+set_tests_properties(workflow_fresh_clone PROPERTIES TIMEOUT 600)

@@ -1,0 +1,179 @@
+#!/bin/bash
+# workflow.sh BUILD_DIR CASE [ARGS]: the study's Snakemake workflow (study/workflow/Snakefile).
+# Scratch in BUILD_DIR/tests/workflow. Cases:
+#   error REGEX YAML  `snakemake -n` and `snakemake --cores 1` on the malformed campaign YAML
+#                     both fail with a "campaign: ERROR" matching REGEX, start no job and make
+#                     no work folder; `campaign.py check` says the same with exit status 2
+#   equal   the tiny campaign (study/tests/campaign/tiny.yaml) through `snakemake --cores 2`
+#           and tiny.def through study/scripts/campaign: the dry run's cost is the runner's,
+#           the 4 summary rows and 4 quake rows are equal row for row (code column included),
+#           a second dry run has nothing to do (kept as the fixture of kill and slurm)
+#   kill    a campaign of two runs long enough to be killed between restart files
+#           (campaign_faults.sh's) straight through, and again killed with SIGKILL (snakemake
+#           and lmp) once the SH run wrote a restart file: after `snakemake --unlock` the same
+#           command finishes it, the SH run from its restart file (code column resumed@STEP,
+#           the other columns and its series byte for byte the straight run's), CH's row equal
+#   clone   a fresh `git clone` of the committed tree: `snakemake -n` has nothing to do for
+#           every campaign whose runs.tsv holds all its runs, and for tables and figures;
+#           one whose table lacks runs lists exactly those
+#   slurm   the tiny campaign with the Slurm profile (study/workflow/profiles/slurm) on a
+#           single-node Slurm (study/tests/slurm/single-node.sh): every run a batch job, the
+#           rows equal to those of `equal`; exit 77 where Slurm cannot start
+set -u
+build=$(cd "$1" && pwd)
+case=$2
+shift 2
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/../.." && pwd)
+base=$build/tests/workflow
+PYTHON=${PYTHON:-/usr/bin/python3}
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+fail() { echo "FAIL: $*"; exit 1; }
+skip() { echo "SKIP: $*"; exit 77; }
+command -v snakemake > /dev/null || fail "no snakemake (study/workflow/install-deps.sh installs Debian's)"
+rows() { grep -vc '^#' "$1" 2>/dev/null || echo 0; }
+# smk DIR WORK ARGS...: snakemake in study/ (its own .snakemake metadata under DIR) on the
+# campaign folder DIR
+smk() {
+  local d=$1 w=$2; shift 2
+  (cd "$top/study" && snakemake --directory "$d" -s "$top/study/workflow/Snakefile" \
+     --config campaign="$d" build="$build" work="$w" "$@")
+}
+
+case "$case" in
+  error)
+    regex=$1 yml=$2
+    d=$(mktemp -d "$base/error.XXXXXX" 2>/dev/null || { mkdir -p "$base"; mktemp -d "$base/error.XXXXXX"; })
+    cp "$yml" "$d/campaign.yaml"
+    for a in -n "--cores 1"; do
+      # shellcheck disable=SC2086
+      out=$(smk "$d" "$d/work" $a 2>&1); rc=$?
+      [ $rc -ne 0 ] || fail "snakemake $a accepted it: $out"
+      echo "$out" | grep -q "campaign: ERROR: .*$regex" || fail "snakemake $a: no ERROR matching '$regex' in: $out"
+      echo "$out" | grep -q "^rule \|^localrule " && fail "snakemake $a started a job: $out"
+    done
+    [ -e "$d/work" ] && fail "a work folder was made"
+    out=$("$PYTHON" "$top/study/workflow/campaign.py" check "$d" 2>&1); rc=$?
+    [ $rc -eq 2 ] && echo "$out" | grep -q "campaign: ERROR: .*$regex" || fail "campaign.py check: status $rc: $out"
+    rm -rf "$d"
+    echo "ok: refused: $(echo "$out" | grep -m1 ERROR)" ;;
+
+  equal)
+    d=$base/equal; rm -rf "$d"; mkdir -p "$d/smk/tiny" "$d/bash/tiny"
+    cp "$here/campaign/tiny.yaml" "$d/smk/tiny/campaign.yaml"; cp "$here/campaign/tiny.def" "$d/bash/tiny/campaign.def"
+    want=$("$top/study/scripts/campaign" cost "$d/bash/tiny/campaign.def" | sed 's/.*pending runs, //')
+    dry=$(smk "$d/smk/tiny" "$d/work/smk" -n 2>&1) || fail "dry run: $dry"
+    echo "$dry" | grep -q "campaign tiny: 4 runs, 4 pending, $want" || fail "dry run's cost is not the runner's ($want): $dry"
+    echo "$dry" | grep -Eq "^run +4 " || fail "dry run does not list 4 runs: $dry"
+    echo "ok: dry run: 4 runs pending, $want (study/scripts/campaign cost: the same)"
+    t0=$SECONDS
+    smk "$d/smk/tiny" "$d/work/smk" --cores 2 > "$d/smk.log" 2>&1 || fail "snakemake: $(tail -5 "$d/smk.log")"
+    echo "ok: snakemake --cores 2: $(rows "$d/smk/tiny/runs.tsv") rows in $((SECONDS - t0)) s"
+    # the runner's work folder beside snakemake's: it takes the packings snakemake prepared
+    t0=$SECONDS
+    "$top/study/scripts/campaign" run "$d/bash/tiny/campaign.def" --build "$build" --work "$d/work/bash" --jobs 2 \
+      > "$d/bash.log" 2>&1 || fail "study/scripts/campaign: $(tail -3 "$d/bash.log")"
+    echo "ok: study/scripts/campaign run --jobs 2: $(rows "$d/bash/tiny/runs.tsv") rows in $((SECONDS - t0)) s"
+    for t in runs quakes; do
+      a=$d/bash/tiny/$t.tsv b=$d/smk/tiny/$t.tsv
+      [ "$(rows "$a")" -eq 4 ] && [ "$(rows "$b")" -eq 4 ] || fail "$t.tsv: $(rows "$a") and $(rows "$b") rows, want 4"
+      diff <(sort "$a") <(sort "$b") || fail "$t.tsv of snakemake and of the bash runner differ"
+      echo "ok: the 4 rows of $t.tsv (and its header) equal, every column"
+    done
+    again=$(smk "$d/smk/tiny" "$d/work/smk" -n 2>&1)
+    echo "$again" | grep -q "Nothing to be done" || fail "a second dry run has something to do: $again"
+    echo "ok: then snakemake -n: nothing to be done" ;;
+
+  kill)
+    d=$base/kill; rm -rf "$d"
+    mk() { mkdir -p "$1"; cat > "$1/campaign.yaml" <<'YAML'
+# study/tests/workflow.sh kill: two runs long enough to be killed between restart files
+scene: quick
+phi: [0.62]
+seeds: [1]
+U: [100]
+strain_transient: 0.02
+strain_sample: 1.5
+restart_every: 0.05
+materials:
+  sh: {model: sh, mu0: 1, Vc: 0.06}
+  ch: {model: ch, mu0: 0.2}
+YAML
+    }
+    sh=sh_U100_phi0.62_seed1 ch=ch_U100_phi0.62_seed1
+    mk "$d/straight/faults"; mk "$d/killed/faults"
+    smk "$d/straight/faults" "$d/work/straight" --cores 2 > "$d/straight.log" 2>&1 \
+      || fail "straight campaign: $(tail -5 "$d/straight.log")"
+    [ "$(rows "$d/straight/faults/runs.tsv")" -eq 2 ] || fail "straight campaign: not 2 rows"
+    w=$d/work/killed
+    setsid bash -c "$(declare -f smk); top=$top build=$build; smk $d/killed/faults $w --cores 1" > "$d/killed.log" 2>&1 &
+    pid=$!
+    for i in $(seq 6000); do [ -f "$w/$sh.restart" ] && break; sleep 0.02; done
+    [ -f "$w/$sh.restart" ] || { kill -9 -- -"$pid"; fail "no restart file of $sh after 120 s: $(tail -3 "$d/killed.log")"; }
+    kill -9 -- -"$pid" 2>/dev/null; wait "$pid" 2>/dev/null; sleep 0.5
+    env -u LD_PRELOAD pgrep -f "$w" > /dev/null && fail "processes of the killed campaign survived"
+    before=$(rows "$d/killed/faults/runs.tsv")
+    killed_at=$(grep -vc '^#' "$w/$sh.series") total=$(grep -vc '^#' "$d/work/straight/$sh.series")
+    [ "$killed_at" -lt "$total" ] || fail "$sh had all its $total samples when killed"
+    echo "ok: snakemake and lmp killed (SIGKILL) with $before rows, $sh at sample $killed_at of $total"
+    # a killed snakemake leaves its lock: the same command refuses until --unlock
+    out=$(smk "$d/killed/faults" "$w" --cores 1 2>&1) && fail "snakemake ran on with the dead one's lock"
+    echo "$out" | grep -q "cannot be locked" || fail "no lock message: $out"
+    smk "$d/killed/faults" "$w" --unlock > /dev/null 2>&1 || fail "snakemake --unlock failed"
+    smk "$d/killed/faults" "$w" --cores 1 > "$d/resumed.log" 2>&1 || fail "resumed campaign: $(tail -5 "$d/resumed.log")"
+    echo "ok: after snakemake --unlock the same command ran on"
+    a=$d/straight/faults/runs.tsv b=$d/killed/faults/runs.tsv
+    [ "$(rows "$b")" -eq 2 ] || fail "resumed table has $(rows "$b") rows, want 2"
+    grep -P "^$sh\t" "$b" | grep -Pq "\t[^\t]* resumed@[0-9]+$" || fail "$sh's code column does not say resumed@: $(grep -P "^$sh\t" "$b" | awk -F'\t' '{print $NF}')"
+    cut() { grep -P "^$2\t" "$1" | awk -F'\t' -v OFS='\t' '{NF--; print}'; }
+    [ "$(cut "$a" $sh)" = "$(cut "$b" $sh)" ] || fail "$sh's resumed row differs from the straight one"
+    cmp -s "$d/work/straight/$sh.series" "$w/$sh.series" || fail "$sh's series differs from the straight run's"
+    grep -P "^$ch\t" "$a" | diff - <(grep -P "^$ch\t" "$b") > /dev/null || fail "$ch's row differs"
+    echo "ok: $sh resumed ($(grep -P "^$sh\t" "$b" | awk -F'\t' '{print $NF}')): row but the code column and series byte for byte the straight run's; $ch's row equal"
+    ls "$w/$sh.restart" "$w/$sh.resume" 2>/dev/null && fail "restart files left after the row"
+    echo "ok: its restart files removed once its row was in" ;;
+
+  clone)
+    d=$base/clone; rm -rf "$d"
+    git clone -q --no-hardlinks "$top" "$d/repo" || fail "git clone $top"
+    [ -e "$d/repo/study/.snakemake" ] && fail "the clone has .snakemake metadata"
+    n=0 nc=0
+    for y in "$d"/repo/study/campaigns/*/campaign.yaml; do
+      c=$(basename "$(dirname "$y")")
+      [ -s "$(dirname "$y")/runs.tsv" ] || continue
+      p=$("$PYTHON" "$d/repo/study/workflow/campaign.py" list "$(dirname "$y")" | grep -c ' pending$')
+      out=$(cd "$d/repo/study" && snakemake -n --config campaign="$c" build="$build" 2>&1) || fail "$c: $out"
+      if [ "$p" -eq 0 ]; then
+        echo "$out" | grep -q "Nothing to be done" || fail "complete campaign $c has something to do: $out"
+        n=$((n + 1))
+      else
+        echo "$out" | grep -Eq "^run +$p " || fail "$c lacks $p rows but the dry run does not list $p runs: $out"
+        echo "ok: $c: its $p runs missing from runs.tsv are the dry run's jobs"
+        nc=$((nc + 1))
+      fi
+    done
+    [ "$n" -ge 10 ] || fail "only $n complete campaigns found"
+    echo "ok: fresh clone: nothing to be done for each of the $n complete campaigns"
+    out=$(cd "$d/repo/study" && snakemake -n tables figures --config campaign="phic-quick-U1" build="$build" 2>&1) || fail "$out"
+    echo "$out" | grep -q "Nothing to be done" || fail "fresh clone: tables and figures to be made again: $out"
+    echo "ok: and for the targets tables and figures"
+    rm -rf "$d" ;;
+
+  slurm)
+    ref=$base/equal/smk/tiny/runs.tsv
+    [ "$(rows "$ref")" -eq 4 ] || fail "no table of the equal case ($ref)"
+    d=$(mktemp -d /tmp/gs-wf-slurm.XXXXXX); chmod 700 "$d"
+    # shellcheck source=slurm/single-node.sh
+    . "$here/slurm/single-node.sh"
+    slurm_up "$d"
+    mkdir -p "$d/tiny"; cp "$here/campaign/tiny.yaml" "$d/tiny/campaign.yaml"
+    t0=$SECONDS
+    smk "$d/tiny" "$d/work" --profile "$top/study/workflow/profiles/slurm" > "$d/smk.log" 2>&1 \
+      || fail "snakemake --profile slurm: $(tail -8 "$d/smk.log"; cat "$d"/tiny/.snakemake/slurm/*.out 2>/dev/null | tail -5)"
+    jobs=$(grep -c "Submitted job .* with external jobid" "$d/smk.log")
+    [ "$jobs" -ge 4 ] || fail "only $jobs batch jobs submitted, want the 4 runs at least: $(tail -5 "$d/smk.log")"
+    echo "ok: $jobs batch jobs (code, packings, runs) through Slurm in $((SECONDS - t0)) s"
+    diff <(sort "$ref") <(sort "$d/tiny/runs.tsv") || fail "rows of the Slurm jobs differ from the local ones"
+    echo "ok: the 4 rows of the batch jobs equal the local run's" ;;
+  *) fail "unknown case $case" ;;
+esac
