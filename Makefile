@@ -25,7 +25,7 @@ build: configure
 	cmake --build $(BUILD) -j$(NPROC)
 
 test: build
-	@scripts/install-deps.sh analysis test
+	@scripts/install-deps.sh analysis test study
 	ctest --test-dir $(BUILD) --output-on-failure -j$(NPROC) -LE long
 	@grep -h '^SKIP: ' $(BUILD)/Testing/Temporary/LastTest.log 2>/dev/null | sed 's/^/make test: skipped test: /' || true
 	@if [ -d analysis/tests ]; then \
@@ -47,7 +47,7 @@ bench: build
 # in make test: ctest -R longrun)
 LONGRUN_STEPS ?= 1000000
 longrun: build
-	@scripts/install-deps.sh analysis test
+	@scripts/install-deps.sh analysis test study
 	nice -n 19 ctest --test-dir $(BUILD) --output-on-failure -L long
 	nice -n 19 tests/longrun.sh $(BUILD) $(LONGRUN_STEPS)
 
@@ -70,14 +70,14 @@ test-cluster: deps
 # version reuses $(BUILD)); summary in build-matrix/summary.txt
 MATRIX ?= 20220106.git7586adbb6a+ds1-2 20250204+dfsg.1-2 20260704+dfsg-2
 test-matrix: deps
-	@scripts/install-deps.sh analysis test
+	@scripts/install-deps.sh analysis test study
 	$(NICE) scripts/test-matrix.sh $(MATRIX)
 
 # the suite with the plugin and the test programs built with -fsanitize=address,undefined,
 # against the (unsanitized) LAMMPS of $(BUILD)
 ASAN_BUILD ?= build-asan
 test-asan: build
-	@scripts/install-deps.sh analysis test
+	@scripts/install-deps.sh analysis test study
 	cmake -S . -B $(ASAN_BUILD) -D GRANULAR_STRIBECK_SANITIZE=on \
 	  -D LAMMPS_SOURCE_DIR=$(firstword $(wildcard $(CURDIR)/$(BUILD)/_deps/lammps-*/src)) \
 	  -D LAMMPS_BINARY_DIR=$(CURDIR)/$(BUILD)/_deps/lammps-build $(CMAKE_ARGS)

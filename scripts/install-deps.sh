@@ -6,6 +6,8 @@
 #   analysis  numpy, scipy, matplotlib for /usr/bin/python3 (make demo, make test)
 #   test      pytest, venv/pip (the analysis' install test), and munge + Slurm for the
 #             single-node Slurm of the campaign test (make test)
+#   study     Snakemake (Debian 12: 7.21) and YAML / JSON-schema for Python: the study's
+#             workflow, study/workflow (make test: its tests)
 #   cluster   FFTW3 for KSPACE of the cluster-style LAMMPS (make test-cluster)
 #   valgrind  valgrind (make valgrind)
 # No daemon is started or left enabled: services are kept from starting during the install
@@ -18,6 +20,7 @@ declare -A G=(
   [build]="g++ make cmake ccache git xz-utils dpkg-dev libopenmpi-dev openmpi-bin googletest libgtest-dev python3"
   [analysis]="python3-numpy python3-scipy python3-matplotlib"
   [test]="python3-pytest python3-venv python3-pip python3-setuptools munge slurmctld slurmd slurm-client"
+  [study]="snakemake python3-yaml python3-jsonschema"
   [cluster]="libfftw3-dev"
   [valgrind]="valgrind"
 )
@@ -26,7 +29,7 @@ groups=("$@")
 [ ${#groups[@]} -gt 0 ] || groups=(build)
 pkgs=()
 for g in "${groups[@]}"; do
-  [ -n "${G[$g]+x}" ] || { echo "install-deps: ERROR: unknown group '$g' (build analysis test cluster valgrind)" >&2; exit 2; }
+  [ -n "${G[$g]+x}" ] || { echo "install-deps: ERROR: unknown group '$g' (build analysis test study cluster valgrind)" >&2; exit 2; }
   pkgs+=(${G[$g]})
 done
 

@@ -1,5 +1,5 @@
 # The study's Snakemake workflow (study/workflow; study/tests/workflow.sh says what each
-# case checks). Needs snakemake (study/workflow/install-deps.sh).
+# case checks). Needs snakemake (scripts/install-deps.sh study).
 set(_wf ${CMAKE_CURRENT_SOURCE_DIR}/workflow.sh)
 set(_wf_dir ${CMAKE_CURRENT_BINARY_DIR}/workflow_configs)
 set(_wf_ok "scene: quick\nphi: [0.58, 0.62]\nseeds: [1]\nU: [100]\nstrain_transient: 0.02\nstrain_sample: 0.05\n")

@@ -30,7 +30,7 @@ PYTHON=${PYTHON:-/usr/bin/python3}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 fail() { echo "FAIL: $*"; exit 1; }
 skip() { echo "SKIP: $*"; exit 77; }
-command -v snakemake > /dev/null || fail "no snakemake (study/workflow/install-deps.sh installs Debian's)"
+command -v snakemake > /dev/null || fail "no snakemake (scripts/install-deps.sh study installs Debian's)"
 rows() { grep -vc '^#' "$1" 2>/dev/null || echo 0; }
 # smk DIR WORK ARGS...: snakemake in study/ (its own .snakemake metadata under DIR) on the
 # campaign folder DIR

@@ -5,7 +5,7 @@
 slurm_up() {
   local dir=$1 c host port state i
   for c in munged slurmctld slurmd sbatch squeue sinfo scontrol; do
-    command -v $c > /dev/null || skip "$c not found (study/workflow/install-deps.sh slurm installs munge slurmctld slurmd slurm-client)"
+    command -v $c > /dev/null || skip "$c not found (scripts/install-deps.sh test installs munge slurmctld slurmd slurm-client)"
   done
   [ "$(id -u)" -eq 0 ] || skip "this single-node Slurm runs its daemons as root; run the tests as root"
   case "${LD_PRELOAD:-}" in
