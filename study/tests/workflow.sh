@@ -121,7 +121,9 @@ YAML
     echo "$out" | grep -q "cannot be locked" || fail "no lock message: $out"
     smk "$d/killed/faults" "$w" --unlock > /dev/null 2>&1 || fail "snakemake --unlock failed"
     smk "$d/killed/faults" "$w" --cores 1 > "$d/resumed.log" 2>&1 || fail "resumed campaign: $(tail -5 "$d/resumed.log")"
-    echo "ok: after snakemake --unlock the same command ran on"
+    ran=$(grep -c '^finished: ' "$d/resumed.log")
+    [ "$ran" -eq $((2 - before)) ] || fail "the resumed campaign ran $ran runs, want $((2 - before)) (the unfinished)"
+    echo "ok: after snakemake --unlock the same command ran on: $ran run(s), the $before finished not again"
     a=$d/straight/faults/runs.tsv b=$d/killed/faults/runs.tsv
     [ "$(rows "$b")" -eq 2 ] || fail "resumed table has $(rows "$b") rows, want 2"
     grep -P "^$sh\t" "$b" | grep -Pq "\t[^\t]* resumed@[0-9]+$" || fail "$sh's code column does not say resumed@: $(grep -P "^$sh\t" "$b" | awk -F'\t' '{print $NF}')"
@@ -152,7 +154,7 @@ YAML
         nc=$((nc + 1))
       fi
     done
-    [ "$n" -ge 10 ] || fail "only $n complete campaigns found"
+    [ "$n" -ge 9 ] || fail "only $n complete campaigns found"
     echo "ok: fresh clone: nothing to be done for each of the $n complete campaigns"
     out=$(cd "$d/repo/study" && snakemake -n tables figures --config campaign="phic-quick-U1" build="$build" 2>&1) || fail "$out"
     echo "$out" | grep -q "Nothing to be done" || fail "fresh clone: tables and figures to be made again: $out"

@@ -302,14 +302,18 @@ def sync(camp, work):
     with open(camp["table"] + ".lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         git = lambda *a: subprocess.run(["git", "-C", cdir, *a], capture_output=True, text=True)  # noqa: E731
-        git("add", "-A", "--", ".")
-        if git("diff", "--cached", "--quiet", "--", ".").returncode == 0:
+        # the campaign's outputs only (not its locks, nor a .snakemake folder beside them)
+        paths = [p for p in ("runs.tsv", "quakes.tsv", "walltime.tsv", "series", "resume")
+                 if os.path.exists(os.path.join(cdir, p)) or git("ls-files", "--", p).stdout.strip()]
+        if paths:
+            git("add", "-A", "--", *paths)
+        if not paths or git("diff", "--cached", "--quiet", "--", *paths).returncode == 0:
             print(f"campaign {camp['name']}: nothing to commit")
             return
         rows = len(C.done_runs(camp["table"]))
         ck = len(glob.glob(os.path.join(cdir, "resume", "*.tar.xz")))
         out = git("commit", "-q", "-m", f"campaign {camp['name']}: {rows} of {len(camp['runs'])} rows, "
-                  f"checkpoints of {ck} unfinished runs", "--", ".")
+                  f"checkpoints of {ck} unfinished runs", "--", *paths)
         if out.returncode:
             die(f"commit of {cdir} failed: {out.stderr.strip()}")
         print(f"campaign {camp['name']}: committed ({rows} of {len(camp['runs'])} rows)")
