@@ -40,6 +40,8 @@ gs_workflow_error(old_name_vc "material b: unknown key 'vc'" "${_wf_ok}materials
 string(REPLACE "0.05" "fast" _wf_nan "${_wf_ok}")
 gs_workflow_error(not_a_number "strain_sample 'fast': must be a number" "${_wf_nan}${_wf_a}")
 
+# the campaign.yaml files are their campaign.def, run for run
+add_test(NAME workflow_same_runs COMMAND ${_wf} ${CMAKE_BINARY_DIR} same)
 # the tiny campaign through snakemake and through study/scripts/campaign, row for row (its
 # tables are the fixture of the Slurm case); kill -9 and resume; a fresh clone has nothing to do
 add_test(NAME workflow_equal COMMAND ${_wf} ${CMAKE_BINARY_DIR} equal)

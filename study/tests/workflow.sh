@@ -1,6 +1,8 @@
 #!/bin/bash
 # workflow.sh BUILD_DIR CASE [ARGS]: the study's Snakemake workflow (study/workflow/Snakefile).
 # Scratch in BUILD_DIR/tests/workflow. Cases:
+#   same    every campaign.yaml is its campaign.def converted, with the runs (names,
+#           packings, deck arguments) the bash runner makes of the .def, byte for byte
 #   error REGEX YAML  `snakemake -n` and `snakemake --cores 1` on the malformed campaign YAML
 #                     both fail with a "campaign: ERROR" matching REGEX, start no job and make
 #                     no work folder; `campaign.py check` says the same with exit status 2
@@ -57,6 +59,31 @@ case "$case" in
     [ $rc -eq 2 ] && echo "$out" | grep -q "campaign: ERROR: .*$regex" || fail "campaign.py check: status $rc: $out"
     rm -rf "$d"
     echo "ok: refused: $(echo "$out" | grep -m1 ERROR)" ;;
+
+  same)
+    # while both exist: every campaign.yaml is its campaign.def converted, and gives the same
+    # runs (names, packings, in.shear and in.prepare arguments, byte for byte) as the runner
+    d=$base/same; rm -rf "$d"; mkdir -p "$d"
+    sed 's|^nruns=$(wc -l < "$runs_file")$|&; [ "$cmd" = dump ] \&\& { cat "$runs_file"; exit 0; }|' \
+      "$top/study/scripts/campaign" > "$d/campaign-dump"
+    grep -q 'cmd" = dump' "$d/campaign-dump" || fail "cannot make the runner list its runs (its nruns line changed)"
+    n=0
+    for y in "$top"/study/campaigns/*/campaign.yaml "$here/campaign/tiny.yaml"; do
+      c=$(dirname "$y") def=$c/campaign.def
+      [ "$y" = "$here/campaign/tiny.yaml" ] && def=$here/campaign/tiny.def
+      [ -f "$def" ] || continue
+      diff <("$PYTHON" "$top/study/workflow/campaign.py" convert "$def" | tail -n +2) <(tail -n +2 "$y") > /dev/null \
+        || fail "$y is not $def converted (python3 study/workflow/campaign.py convert $def $y)"
+      GS_CAMPAIGN_TOP=$top GS_CAMPAIGN_COPY=$d/campaign-dump bash "$d/campaign-dump" dump "$def" > "$d/bash.runs" \
+        || fail "runner: $def"
+      "$PYTHON" -c "import sys; sys.path.insert(0, '$top/study/workflow'); import campaign as c
+for r in c.load('$y')['runs']: print('\t'.join([r['name'], r['packing'], r['shear'], r['prepare']]))" > "$d/py.runs" \
+        || fail "campaign.py: $y"
+      cmp -s "$d/bash.runs" "$d/py.runs" || { diff "$d/bash.runs" "$d/py.runs" | head -5; fail "$y: runs differ from $def's"; }
+      n=$((n + 1)) runs=$((${runs:-0} + $(wc -l < "$d/py.runs")))
+    done
+    [ "$n" -ge 15 ] || fail "only $n campaigns compared"
+    echo "ok: $n campaign.yaml = campaign.def converted; their $runs runs byte for byte the runner's" ;;
 
   equal)
     d=$base/equal; rm -rf "$d"; mkdir -p "$d/smk/tiny" "$d/bash/tiny"

@@ -208,18 +208,18 @@ def load(path):
             raise CampaignError(f"{mw}Vc is for model sh only")
         if "Vc" in mat and _num(mat["Vc"]) < 0:
             raise CampaignError(f"{mw}Vc {mat['Vc']}: must be >= 0 or inf")
-        shear, prepare, suffix = deck_vars(mat)
+        shear, prepare, suffix, kprep, ksuffix = deck_vars(mat)
         phis = expand_phi(mat["phi"], mw) if "phi" in mat else phi_all
         for u in doc["U"]:
             for phi in phis:
                 for seed in doc["seeds"]:
                     runs.append(dict(
                         name=f"{m}_U{u}_phi{phi}_seed{seed}", material=m, U=u, phi=phi, seed=seed,
-                        packing=f"{scene}_phi{phi}_seed{seed}" + (suffix if prep == "own" else ""),
+                        packing=f"{scene}_phi{phi}_seed{seed}" + (suffix if prep == "own" else "") + ksuffix,
                         shear=f"{shear} -var U {u} -var strain_transient {doc['strain_transient']}"
                               f" -var strain_sample {doc['strain_sample']} {vars_}",
                         prepare=f"-var scene {scene} -var phi {phi} -var seed {seed} "
-                                + (prepare if prep == "own" else "")))
+                                + (prepare if prep == "own" else "") + kprep))
     names = [r["name"] for r in runs]
     if len(set(names)) != len(names):
         dup = sorted(n for n in set(names) if names.count(n) > 1)[0]
@@ -231,15 +231,19 @@ def load(path):
 
 
 def deck_vars(mat):
-    """(in.shear arguments, in.prepare arguments, packing-name suffix) of a material: the one
-    place where the definition's names meet the decks' (Vc -> -var vc, Kn -> -var kn)."""
+    """(in.shear arguments, in.prepare arguments and packing-name suffix of prep: own, those of
+    the contact constants) of a material: the one place where the definition's names meet the
+    decks' (Vc -> -var vc, Kn -> -var kn). Packings are compressed with the material's Kn, kt,
+    gamman (and named by them) whatever prep says."""
     deck = {"Kn": "kn", "kt": "kt", "gamman": "gamman"}
     extra = "".join(f" -var {deck[k]} {v}" for k, v in mat.items() if k in deck)
+    ksuffix = "".join(f"_{deck[k]}{v}" for k, v in mat.items() if k in deck)
     if mat["model"] == "sh":
         return (f"-var model sh -var mu0 {mat['mu0']} -var vc {mat['Vc']}{extra}",
                 f"-var prepmodel sh -var muprep {mat['mu0']} -var vcprep {mat['Vc']}",
-                f"_mu{mat['mu0']}_vc{mat['Vc']}")
-    return f"-var model ch -var mu0 {mat['mu0']}{extra}", f"-var muprep {mat['mu0']}", f"_mu{mat['mu0']}"
+                f"_mu{mat['mu0']}_vc{mat['Vc']}", extra, ksuffix)
+    return (f"-var model ch -var mu0 {mat['mu0']}{extra}", f"-var muprep {mat['mu0']}", f"_mu{mat['mu0']}",
+            extra, ksuffix)
 
 
 def done_runs(table):

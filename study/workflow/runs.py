@@ -274,12 +274,21 @@ def checkpoint(camp, work):
         files = [f"{n}.restart", f"{n}.resume", f"{n}.code", f"{n}.series"]
         if not all(os.path.isfile(os.path.join(work, f)) for f in files if f != f"{n}.code"):
             continue
-        shutil.copy(os.path.join(work, "code", "commit"), os.path.join(work, f"{n}.code"))
-        fd, tmp = tempfile.mkstemp(prefix=f".{n}.", dir=c)
-        os.close(fd)
-        with tarfile.open(tmp, "w:xz") as t:   # restart first: the series holds at least its samples
+        # copied first, restart before series (the run goes on writing its series, which
+        # then holds at least the restart's samples), then packed
+        snap = tempfile.mkdtemp(prefix=".ckpt.", dir=work)
+        try:
+            shutil.copy(os.path.join(work, "code", "commit"), os.path.join(snap, f"{n}.code"))
             for f in files:
-                t.add(os.path.join(work, f), arcname=f)
+                if f != f"{n}.code":
+                    shutil.copy(os.path.join(work, f), snap)
+            fd, tmp = tempfile.mkstemp(prefix=f".{n}.", dir=c)
+            os.close(fd)
+            with tarfile.open(tmp, "w:xz") as t:
+                for f in files:
+                    t.add(os.path.join(snap, f), arcname=f)
+        finally:
+            shutil.rmtree(snap, ignore_errors=True)
         os.chmod(tmp, 0o644)
         os.replace(tmp, os.path.join(c, f"{n}.tar.xz"))
         kept += 1
