@@ -10,6 +10,7 @@ set(_wf_a "materials:\n  a: {model: ch, mu0: 0.2}\n")
 function(gs_workflow_error name regex text)
   file(WRITE ${_wf_dir}/${name}.yaml "${text}")
   add_test(NAME workflow_error_${name} COMMAND ${_wf} ${CMAKE_BINARY_DIR} error "${regex}" ${_wf_dir}/${name}.yaml)
+  set_tests_properties(workflow_error_${name} PROPERTIES SKIP_RETURN_CODE 77)
 endfunction()
 
 # today's cases of campaign.def (campaigns.cmake), in the YAML of study/workflow
@@ -54,3 +55,5 @@ set_tests_properties(workflow_slurm PROPERTIES FIXTURES_REQUIRED workflow_tiny S
 set_tests_properties(workflow_equal workflow_kill_resume workflow_slurm PROPERTIES
   ENVIRONMENT "${MPI_ENV}" RUN_SERIAL TRUE TIMEOUT 900)
 set_tests_properties(workflow_fresh_clone PROPERTIES TIMEOUT 600)
+set_tests_properties(workflow_same_runs workflow_equal workflow_kill_resume workflow_fresh_clone PROPERTIES
+  SKIP_RETURN_CODE 77)

@@ -32,6 +32,11 @@ PYTHON=${PYTHON:-/usr/bin/python3}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 fail() { echo "FAIL: $*"; exit 1; }
 skip() { echo "SKIP: $*"; exit 77; }
+# the sanitizer build preloads libasan into every process of a test: these are tests of the
+# study's workflow (Python, Snakemake), not of the plugin's memory; they run in the plain builds
+case "${LD_PRELOAD:-}" in
+  *libasan*) skip "the sanitizer build preloads libasan into every process; the workflow is tested in the plain builds" ;;
+esac
 command -v snakemake > /dev/null || fail "no snakemake (scripts/install-deps.sh study installs Debian's)"
 rows() { grep -vc '^#' "$1" 2>/dev/null || echo 0; }
 # smk DIR WORK ARGS...: snakemake in study/ (its own .snakemake metadata under DIR) on the
