@@ -14,7 +14,9 @@
 #           (campaign_faults.sh's) straight through, and again killed with SIGKILL (snakemake
 #           and lmp) once the SH run wrote a restart file: after `snakemake --unlock` the same
 #           command finishes it, the SH run from its restart file (code column resumed@STEP,
-#           the other columns and its series byte for byte the straight run's), CH's row equal
+#           the other columns and its series byte for byte the straight run's), CH's row equal;
+#           and, its checkpoint kept (target save_checkpoints), the campaign folder alone run
+#           elsewhere with new work and packing folders continues SH from the checkpoint
 #   clone   a fresh `git clone` of the committed tree: `snakemake -n` has nothing to do for
 #           every campaign whose runs.tsv holds all its runs, and for tables and figures;
 #           one whose table lacks runs lists exactly those
@@ -152,6 +154,21 @@ YAML
     out=$(smk "$d/killed/faults" "$w" --cores 1 2>&1) && fail "snakemake ran on with the dead one's lock"
     echo "$out" | grep -q "cannot be locked" || fail "no lock message: $out"
     smk "$d/killed/faults" "$w" --unlock > /dev/null 2>&1 || fail "snakemake --unlock failed"
+    # the target save_checkpoints keeps SH's latest restart in the campaign folder (what a
+    # session commits); that folder alone, elsewhere, with new work and packing folders (a
+    # fresh clone on another machine), continues SH from it
+    smk "$d/killed/faults" "$w" --cores 1 save_checkpoints > "$d/ckpt.log" 2>&1 || fail "save_checkpoints: $(tail -3 "$d/ckpt.log")"
+    [ -f "$d/killed/faults/resume/$sh.tar.xz" ] || fail "no checkpoint resume/$sh.tar.xz: $(tail -3 "$d/ckpt.log")"
+    mkdir -p "$d/other"; cp -r "$d/killed/faults" "$d/other/faults"; rm -rf "$d/other/faults/.snakemake"
+    smk "$d/other/faults" "$d/other/work/faults" --cores 1 > "$d/other.log" 2>&1 || fail "campaign from the checkpoint: $(tail -5 "$d/other.log")"
+    grep -q "continues from the checkpoint" "$d/other.log" || fail "the copy did not start from the checkpoint"
+    o=$(grep -P "^$sh\t" "$d/other/faults/runs.tsv")
+    [[ "$o" =~ resumed@[0-9]+$ ]] || fail "from the checkpoint: code column without resumed@: $o"
+    diff <(grep -P "^$sh\t" "$d/straight/faults/runs.tsv" | awk -F'\t' -v OFS='\t' '{NF--; print}') \
+         <(echo "$o" | awk -F'\t' -v OFS='\t' '{NF--; print}') > /dev/null || fail "from the checkpoint: $sh's row differs"
+    cmp -s "$d/work/straight/$sh.series" "$d/other/work/faults/$sh.series" || fail "from the checkpoint: series differs"
+    [ -e "$d/other/faults/resume/$sh.tar.xz" ] && fail "checkpoint left after its row was in"
+    echo "ok: elsewhere, from the checkpoint alone: $sh ${o##*$'\t'}, row but the code column and series byte for byte the straight run's; checkpoint removed"
     smk "$d/killed/faults" "$w" --cores 1 > "$d/resumed.log" 2>&1 || fail "resumed campaign: $(tail -5 "$d/resumed.log")"
     ran=$(grep -c '^finished: ' "$d/resumed.log")
     [ "$ran" -eq $((2 - before)) ] || fail "the resumed campaign ran $ran runs, want $((2 - before)) (the unfinished)"
