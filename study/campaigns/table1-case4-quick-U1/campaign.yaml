@@ -4,6 +4,8 @@
 # with that K_N. gamma_N 1.5e7 lowers the stable timestep about 100-fold (doc/timestep.md):
 # costed first (`study/scripts/campaign cost ... --dt 3.6e-7`), on the coarsest grid that
 # can show a phi_c of 0.604 +- 0.01 (inner; 0.585-0.595 centre is the peak of case 3).
+# 17 Dec 2026, 21:15, before any run: K_N was written 1.5e7 (1.5 MPa); Table 1 says 15 MPa
+# = 1.5e8 dyn/cm^2 (the cost is the same: the damping part sets the timestep).
 #   study/scripts/campaign cost study/campaigns/table1-case4-quick-U1/campaign.def --dt 3.6e-7
 scene: quick
 phi: [0.57, 0.58, 0.585, 0.59, 0.595, 0.60, 0.61]
@@ -13,4 +15,4 @@ strain_transient: 0.2
 strain_sample: 0.8
 
 materials:
-  sh-case4: {model: sh, mu0: 1, Vc: 0.006, Kn: 1.5e7, kt: 1.5e7, gamman: 1.5e7}
+  sh-case4: {model: sh, mu0: 1, Vc: 0.006, Kn: 1.5e8, kt: 1.5e8, gamman: 1.5e7}
