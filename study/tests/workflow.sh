@@ -18,7 +18,7 @@
 #           and, its checkpoint kept (target save_checkpoints), the campaign folder alone run
 #           elsewhere with new work and packing folders continues SH from the checkpoint
 #   clone   a fresh `git clone` of the committed tree: `snakemake -n` has nothing to do for
-#           every campaign whose runs.tsv holds all its runs, and for tables and figures;
+#           every campaign whose runs.tsv holds all its runs, and for tables, figures, results;
 #           one whose table lacks runs lists exactly those
 #   slurm   the tiny campaign with the Slurm profile (study/workflow/profiles/slurm) on a
 #           single-node Slurm (study/tests/slurm/single-node.sh): every run a batch job, the
@@ -205,9 +205,9 @@ YAML
     done
     [ "$n" -ge 9 ] || fail "only $n complete campaigns found"
     echo "ok: fresh clone: nothing to be done for each of the $n complete campaigns"
-    out=$(cd "$d/repo/study" && snakemake -n tables figures --config campaign="phic-quick-U1" build="$build" 2>&1) || fail "$out"
-    echo "$out" | grep -q "Nothing to be done" || fail "fresh clone: tables and figures to be made again: $out"
-    echo "ok: and for the targets tables and figures"
+    out=$(cd "$d/repo/study" && snakemake -n tables figures results --config campaign="phic-quick-U1" build="$build" 2>&1) || fail "$out"
+    echo "$out" | grep -q "Nothing to be done" || fail "fresh clone: tables, figures or results.md to be made again: $out"
+    echo "ok: and for the targets tables, figures and results (study/results.md)"
     rm -rf "$d" ;;
 
   slurm)
