@@ -60,7 +60,7 @@ CLUSTER_PACKAGES ?= KSPACE,OPENMP,MOLECULE,RIGID
 
 # the suite against a cluster-style LAMMPS (KSPACE with FFTW3, OPENMP, MOLECULE, RIGID)
 test-cluster: deps
-	@scripts/install-deps.sh cluster analysis test
+	@scripts/install-deps.sh cluster analysis test study
 	cmake -S . -B $(CLUSTER_BUILD) -D STOCK_LAMMPS_PACKAGES=$(CLUSTER_PACKAGES) $(CMAKE_ARGS)
 	$(NICE) cmake --build $(CLUSTER_BUILD) -j$(NPROC)
 	$(NICE) ctest --test-dir $(CLUSTER_BUILD) --output-on-failure -j$(NPROC) -LE long
