@@ -29,7 +29,7 @@
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "stribeck_friction.h"
+#include "hertz_stribeck_contact.h"
 #include "update.h"
 
 #include <cmath>
@@ -37,8 +37,7 @@
 #include <limits>
 
 using namespace LAMMPS_NS;
-using GranularStribeck::hertz_elastic_energy;
-using GranularStribeck::stribeck_mu;
+using namespace GranularStribeck;
 
 static constexpr char STYLE[] = "gran/hertz/history/stribeck";
 
@@ -77,19 +76,16 @@ void PairGranHertzHistoryStribeck::compute(int eflag, int vflag)
 {
   int i,j,ii,jj,inum,jnum;
   double xtmp,ytmp,ztmp,delx,dely,delz,fx,fy,fz;
-  double radi,radj,radsum,rsq,r,rinv,rsqinv,factor_lj;
-  double vr1,vr2,vr3,vnnr,vn1,vn2,vn3,vt1,vt2,vt3;
-  double wr1,wr2,wr3;
-  double vtr1,vtr2,vtr3,vrel;
-  double mi,mj,meff,damp,ccel,tor1,tor2,tor3;
-  double fn,fs,fs1,fs2,fs3;
-  double shrmag,rsht,polyhertz,evdwl;
+  double radi,radj,radsum,rsq,r,rinv,factor_lj;
+  double mi,mj,meff,tor1,tor2,tor3;
+  double evdwl;
   int *ilist,*jlist,*numneigh,**firstneigh;
   int *touch,**firsttouch;
   double *shear,*allshear,**firstshear;
 
   ev_init(eflag,vflag);
   evdwl = 0.0;
+  const HertzSettings s = contact_settings();
 
   int shearupdate = 1;
   if (update->setupflag) shearupdate = 0;
@@ -171,34 +167,17 @@ void PairGranHertzHistoryStribeck::compute(int eflag, int vflag)
         shear[2] = 0.0;
 
       } else {
-        r = sqrt(rsq);
-        rinv = 1.0/r;
-        rsqinv = 1.0/rsq;
+        // STRIBECK: the contact of hertz_stribeck_contact.h (stock's operations, the cap
+        // mu(vrel) |F_N|), on the geometry, masses and history slot of this loop
 
-        // relative translational velocity
-
-        vr1 = v[i][0] - v[j][0];
-        vr2 = v[i][1] - v[j][1];
-        vr3 = v[i][2] - v[j][2];
-
-        // normal component
-
-        vnnr = vr1*delx + vr2*dely + vr3*delz;
-        vn1 = delx*vnnr * rsqinv;
-        vn2 = dely*vnnr * rsqinv;
-        vn3 = delz*vnnr * rsqinv;
-
-        // tangential component
-
-        vt1 = vr1 - vn1;
-        vt2 = vr2 - vn2;
-        vt3 = vr3 - vn3;
-
-        // relative rotational velocity
-
-        wr1 = (radi*omega[i][0] + radj*omega[j][0]) * rinv;
-        wr2 = (radi*omega[i][1] + radj*omega[j][1]) * rinv;
-        wr3 = (radi*omega[i][2] + radj*omega[j][2]) * rinv;
+        Contact<double> c;
+        c.delx = delx;
+        c.dely = dely;
+        c.delz = delz;
+        c.r = r = sqrt(rsq);
+        c.rinv = rinv = 1.0/r;
+        c.rsqinv = 1.0/rsq;
+        c.radsum = radsum;
 
         // meff = effective mass of pair of particles
         // if I or J part of rigid body, use body mass
@@ -211,81 +190,30 @@ void PairGranHertzHistoryStribeck::compute(int eflag, int vflag)
           if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
         }
 
-        meff = mi*mj / (mi+mj);
+        meff = effective_mass(mi,mj);
         if (mask[i] & freeze_group_bit) meff = mj;
         if (mask[j] & freeze_group_bit) meff = mi;
+        c.meff = meff;
+        c.polyhertz = hertz_factor(radi,radj,radsum,r);
 
-        // normal force = Hertzian contact + normal velocity damping
+        // relative translational and rotational velocity, normal force
 
-        damp = meff*gamman*vnnr*rsqinv;
-        ccel = kn*(radsum-r)*rinv - damp;
-        polyhertz = sqrt((radsum-r)*radi*radj / radsum);
-        ccel *= polyhertz;
-        if (limit_damping && (ccel < 0.0)) ccel = 0.0;
+        contact_normal(s,c,v[i][0]-v[j][0],v[i][1]-v[j][1],v[i][2]-v[j][2],
+                       radi*omega[i][0] + radj*omega[j][0],
+                       radi*omega[i][1] + radj*omega[j][1],
+                       radi*omega[i][2] + radj*omega[j][2]);
 
-        // relative velocities
-
-        vtr1 = vt1 - (delz*wr2-dely*wr3);
-        vtr2 = vt2 - (delx*wr3-delz*wr1);
-        vtr3 = vt3 - (dely*wr1-delx*wr2);
-        vrel = vtr1*vtr1 + vtr2*vtr2 + vtr3*vtr3;
-        vrel = sqrt(vrel);
-
-        // shear history effects
+        // shear history effects, tangential force, rescaled to the cap if needed
 
         touch[jj] = 1;
         shear = &allshear[3*jj];
-        if (shearupdate) {
-          shear[0] += vtr1*dt;
-          shear[1] += vtr2*dt;
-          shear[2] += vtr3*dt;
-        }
-        shrmag = sqrt(shear[0]*shear[0] + shear[1]*shear[1] +
-                      shear[2]*shear[2]);
-
-        if (shearupdate) {
-
-          // rotate shear displacements
-
-          rsht = shear[0]*delx + shear[1]*dely + shear[2]*delz;
-          rsht *= rsqinv;
-          shear[0] -= rsht*delx;
-          shear[1] -= rsht*dely;
-          shear[2] -= rsht*delz;
-        }
-
-        // tangential forces = shear + tangential velocity damping
-
-        fs1 = -polyhertz * (kt*shear[0] + meff*gammat*vtr1);
-        fs2 = -polyhertz * (kt*shear[1] + meff*gammat*vtr2);
-        fs3 = -polyhertz * (kt*shear[2] + meff*gammat*vtr3);
-
-        // rescale frictional displacements and forces if needed
-
-        fs = sqrt(fs1*fs1 + fs2*fs2 + fs3*fs3);
-        // STRIBECK: speed-dependent Coulomb cap, mu(vrel) = xmu for vc = inf
-
-        fn = stribeck_mu(xmu, vc, vrel) * fabs(ccel*r);
-
-        if (fs > fn) {
-          if (shrmag != 0.0) {
-            shear[0] = (fn/fs) * (shear[0] + meff*gammat*vtr1/kt) -
-              meff*gammat*vtr1/kt;
-            shear[1] = (fn/fs) * (shear[1] + meff*gammat*vtr2/kt) -
-              meff*gammat*vtr2/kt;
-            shear[2] = (fn/fs) * (shear[2] + meff*gammat*vtr3/kt) -
-              meff*gammat*vtr3/kt;
-            fs1 *= fn/fs;
-            fs2 *= fn/fs;
-            fs3 *= fn/fs;
-          } else fs1 = fs2 = fs3 = 0.0;
-        }
+        const double shrsq = contact_history<1>(s,c,shearupdate,shear[0],shear[1],shear[2]);
+        contact_tangential<1,1>(s,c,shear[0],shear[1],shear[2]);
+        contact_cap<1>(s,c,shrsq,shear[0],shear[1],shear[2]);
 
         // forces & torques
 
-        fx = delx*ccel + fs1;
-        fy = dely*ccel + fs2;
-        fz = delz*ccel + fs3;
+        contact_force(c,fx,fy,fz,tor1,tor2,tor3);
         fx *= factor_lj;
         fy *= factor_lj;
         fz *= factor_lj;
@@ -293,9 +221,6 @@ void PairGranHertzHistoryStribeck::compute(int eflag, int vflag)
         f[i][1] += fy;
         f[i][2] += fz;
 
-        tor1 = rinv * (dely*fs3 - delz*fs2);
-        tor2 = rinv * (delz*fs1 - delx*fs3);
-        tor3 = rinv * (delx*fs2 - dely*fs1);
         tor1 *= factor_lj;
         tor2 *= factor_lj;
         tor3 *= factor_lj;
@@ -314,7 +239,8 @@ void PairGranHertzHistoryStribeck::compute(int eflag, int vflag)
 
         // STRIBECK: elastic energy of the contact, Hertz normal + tangential spring
 
-        if (eflag_either) evdwl = factor_lj * hertz_elastic_energy(kn,kt,polyhertz,radsum-r,shear);
+        if (eflag_either)
+          evdwl = factor_lj * hertz_elastic_energy(kn,kt,c.polyhertz,radsum-r,shear);
 
         if (evflag) ev_tally_xyz(i,j,nlocal,newton_pair,
                                  evdwl,0.0,fx,fy,fz,delx,dely,delz);
@@ -427,12 +353,7 @@ double PairGranHertzHistoryStribeck::single(int i, int j, int /*itype*/, int /*j
                                             double /*factor_coul*/, double /*factor_lj*/,
                                             double &fforce)
 {
-  double radi,radj,radsum;
-  double r,rinv,rsqinv,delx,dely,delz;
-  double vr1,vr2,vr3,vnnr,vn1,vn2,vn3,vt1,vt2,vt3,wr1,wr2,wr3;
-  double mi,mj,meff,damp,ccel,polyhertz;
-  double vtr1,vtr2,vtr3,vrel,shrmag;
-  double fs1,fs2,fs3,fs,fn,mu;
+  double radi,radj,radsum,r,mi,mj,meff;
 
   double *radius = atom->radius;
   radi = radius[i];
@@ -445,41 +366,20 @@ double PairGranHertzHistoryStribeck::single(int i, int j, int /*itype*/, int /*j
     return 0.0;
   }
 
-  r = sqrt(rsq);
-  rinv = 1.0/r;
-  rsqinv = 1.0/rsq;
+  // the contact of compute(), without advancing the history
 
-  // relative translational velocity
-
-  double **v = atom->v;
-  vr1 = v[i][0] - v[j][0];
-  vr2 = v[i][1] - v[j][1];
-  vr3 = v[i][2] - v[j][2];
-
-  // normal component
-
+  const HertzSettings s = contact_settings();
   double **x = atom->x;
-  delx = x[i][0] - x[j][0];
-  dely = x[i][1] - x[j][1];
-  delz = x[i][2] - x[j][2];
-
-  vnnr = vr1*delx + vr2*dely + vr3*delz;
-  vn1 = delx*vnnr * rsqinv;
-  vn2 = dely*vnnr * rsqinv;
-  vn3 = delz*vnnr * rsqinv;
-
-  // tangential component
-
-  vt1 = vr1 - vn1;
-  vt2 = vr2 - vn2;
-  vt3 = vr3 - vn3;
-
-  // relative rotational velocity
-
+  double **v = atom->v;
   double **omega = atom->omega;
-  wr1 = (radi*omega[i][0] + radj*omega[j][0]) * rinv;
-  wr2 = (radi*omega[i][1] + radj*omega[j][1]) * rinv;
-  wr3 = (radi*omega[i][2] + radj*omega[j][2]) * rinv;
+  Contact<double> c;
+  c.delx = x[i][0] - x[j][0];
+  c.dely = x[i][1] - x[j][1];
+  c.delz = x[i][2] - x[j][2];
+  c.r = r = sqrt(rsq);
+  c.rinv = 1.0/r;
+  c.rsqinv = 1.0/rsq;
+  c.radsum = radsum;
 
   // meff = effective mass of pair of particles
   // if I or J part of rigid body, use body mass
@@ -496,26 +396,16 @@ double PairGranHertzHistoryStribeck::single(int i, int j, int /*itype*/, int /*j
     if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
   }
 
-  meff = mi*mj / (mi+mj);
+  meff = effective_mass(mi,mj);
   if (mask[i] & freeze_group_bit) meff = mj;
   if (mask[j] & freeze_group_bit) meff = mi;
+  c.meff = meff;
+  c.polyhertz = hertz_factor(radi,radj,radsum,r);
 
-
-  // normal force = Hertzian contact + normal velocity damping
-
-  damp = meff*gamman*vnnr*rsqinv;
-  ccel = kn*(radsum-r)*rinv - damp;
-  polyhertz = sqrt((radsum-r)*radi*radj / radsum);
-  ccel *= polyhertz;
-  if (limit_damping && (ccel < 0.0)) ccel = 0.0;
-
-  // relative velocities
-
-  vtr1 = vt1 - (delz*wr2-dely*wr3);
-  vtr2 = vt2 - (delx*wr3-delz*wr1);
-  vtr3 = vt3 - (dely*wr1-delx*wr2);
-  vrel = vtr1*vtr1 + vtr2*vtr2 + vtr3*vtr3;
-  vrel = sqrt(vrel);
+  contact_normal(s,c,v[i][0]-v[j][0],v[i][1]-v[j][1],v[i][2]-v[j][2],
+                 radi*omega[i][0] + radj*omega[j][0],
+                 radi*omega[i][1] + radj*omega[j][1],
+                 radi*omega[i][2] + radj*omega[j][2]);
 
   // shear history effects
   // neighprev = index of found neigh on previous call
@@ -534,53 +424,52 @@ double PairGranHertzHistoryStribeck::single(int i, int j, int /*itype*/, int /*j
   }
 
   double *shear = &allshear[3*neighprev];
-  shrmag = sqrt(shear[0]*shear[0] + shear[1]*shear[1] +
-                shear[2]*shear[2]);
+  double s1 = shear[0], s2 = shear[1], s3 = shear[2];
+  const double shrsq = contact_history<1>(s,c,0,s1,s2,s3);
 
-  // tangential forces = shear + tangential velocity damping
+  // tangential force, rescaled to the cap if needed (the history is left alone)
 
-  fs1 = -polyhertz * (kt*shear[0] + meff*gammat*vtr1);
-  fs2 = -polyhertz * (kt*shear[1] + meff*gammat*vtr2);
-  fs3 = -polyhertz * (kt*shear[2] + meff*gammat*vtr3);
-
-  // rescale frictional displacements and forces if needed
-
-  fs = sqrt(fs1*fs1 + fs2*fs2 + fs3*fs3);
-  // STRIBECK: speed-dependent Coulomb cap
-
-  mu = stribeck_mu(xmu, vc, vrel);
-  fn = mu * fabs(ccel*r);
-
-  if (fs > fn) {
-    if (shrmag != 0.0) {
-      fs1 *= fn/fs;
-      fs2 *= fn/fs;
-      fs3 *= fn/fs;
-      fs *= fn/fs;
-    } else fs1 = fs2 = fs3 = fs = 0.0;
+  contact_tangential<1,1>(s,c,s1,s2,s3);
+  double fs = sqrt(c.fs1*c.fs1 + c.fs2*c.fs2 + c.fs3*c.fs3);
+  if (fs > c.fn) {
+    if (shrsq != 0.0) {
+      c.fs1 *= c.fn/fs;
+      c.fs2 *= c.fn/fs;
+      c.fs3 *= c.fn/fs;
+      fs *= c.fn/fs;
+    } else c.fs1 = c.fs2 = c.fs3 = fs = 0.0;
   }
 
   // set force
 
-  fforce = ccel;
+  fforce = c.ccel;
 
-  // set single_extra quantities
+  // set single_extra quantities; STRIBECK: svector[10] = mu(vrel)
 
-  svector[0] = fs1;
-  svector[1] = fs2;
-  svector[2] = fs3;
+  svector[0] = c.fs1;
+  svector[1] = c.fs2;
+  svector[2] = c.fs3;
   svector[3] = fs;
-  svector[4] = vn1;
-  svector[5] = vn2;
-  svector[6] = vn3;
-  svector[7] = vt1;
-  svector[8] = vt2;
-  svector[9] = vt3;
-  svector[10] = mu;
+  svector[4] = c.vn1;
+  svector[5] = c.vn2;
+  svector[6] = c.vn3;
+  svector[7] = c.vt1;
+  svector[8] = c.vt2;
+  svector[9] = c.vt3;
+  svector[10] = stribeck_mu(xmu,vc,sqrt(c.vtr1*c.vtr1 + c.vtr2*c.vtr2 + c.vtr3*c.vtr3));
 
   // STRIBECK: return the elastic energy, as compute() tallies it
 
-  return hertz_elastic_energy(kn,kt,polyhertz,radsum-r,shear);
+  return hertz_elastic_energy(kn,kt,c.polyhertz,radsum-r,shear);
+}
+
+/* ----------------------------------------------------------------------
+   the settings a contact uses (hertz_stribeck_contact.h)
+------------------------------------------------------------------------- */
+
+HertzSettings PairGranHertzHistoryStribeck::contact_settings() const
+{
+  return HertzSettings(kn, kt, gamman, gammat, xmu, vc, dt, limit_damping);
 }
 
 /* ----------------------------------------------------------------------

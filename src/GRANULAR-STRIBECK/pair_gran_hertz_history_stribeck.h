@@ -17,6 +17,7 @@ PairStyle(gran/hertz/history/stribeck,PairGranHertzHistoryStribeck);
 #define LMP_PAIR_GRAN_HERTZ_HISTORY_STRIBECK_H
 
 #include "pair_gran_hertz_history.h"
+#include "hertz_stribeck_contact.h"
 
 namespace LAMMPS_NS {
 
@@ -35,6 +36,8 @@ class PairGranHertzHistoryStribeck : public PairGranHertzHistory {
 
  protected:
   double vc;    // onset speed of the weakening, +infinity for none
+
+  GranularStribeck::HertzSettings contact_settings() const;
 };
 
 }    // namespace LAMMPS_NS

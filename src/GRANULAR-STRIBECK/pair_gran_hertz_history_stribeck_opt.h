@@ -36,12 +36,20 @@ class PairGranHertzHistoryStribeckOpt : public PairGranHertzHistoryStribeck {
   int *cslot;        // per contact of a block of atoms I: neighbour slot jj, atom j, atom i
   double *cbuf;      // per contact: rsq, radj, r, 1/r, 1/rsq, polyhertz, meff
 
-  void grow_contact(int);
+  // atom I of pass 3: position, radius, velocity, r_i w_i, force and torque summed so far,
+  // its touch flags and shear history
+  struct AtomI {
+    int i;
+    double x, y, z, radi, vx, vy, vz, wx, wy, wz, fx, fy, fz, tx, ty, tz;
+    int *touch;
+    double *allshear;
+  };
 
-  template <int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK, int FREEZE> void eval();
-  template <int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK> void eval_freeze();
-  template <int NEWTON_PAIR, int EVFLAG, int TDAMP> void eval_stribeck();
-  template <int NEWTON_PAIR, int EVFLAG> void eval_tdamp();
+  void grow_contact(int);
+  template <int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK> void eval();
+  template <class T> void geometry(int);
+  template <class T, int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
+  void contacts(const GranularStribeck::HertzSettings &, int, AtomI &, int);
 };
 
 }    // namespace LAMMPS_NS
