@@ -19,6 +19,8 @@ set(LAMMPS_SOURCE_DIR "" CACHE PATH
 set(LAMMPS_BINARY_DIR "" CACHE PATH
   "build folder of that LAMMPS, holding liblammps.so and lmp (needed for the tests)")
 option(GRANULAR_STRIBECK_TESTS "Build the tests" ON)
+option(GRANULAR_STRIBECK_NATIVE "Build the plugin for the CPU of this machine \
+(-march=native: AVX2/AVX-512 where it has them), as cluster builds do" OFF)
 option(GRANULAR_STRIBECK_SANITIZE "Build the plugin and the tests with \
 -fsanitize=address,undefined (LAMMPS stays unsanitized; make test-asan)" OFF)
 
@@ -73,8 +75,10 @@ endif()
 
 # the plugin: a MODULE whose name ends in plugin.so, so LAMMPS_PLUGIN_PATH finds it
 file(GLOB GS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/GRANULAR-STRIBECK/*.cpp)
+include(OpenMPVariant)    # gran/hertz/history/stribeck/omp where LAMMPS has OPENMP
 add_library(granularstribeckplugin MODULE ${GS_SOURCES})
 target_link_libraries(granularstribeckplugin PRIVATE lammps_headers)
+include(BuildFlags)       # -ffp-contract=off, GRANULAR_STRIBECK_NATIVE
 set_target_properties(granularstribeckplugin PROPERTIES PREFIX "" SUFFIX ".so"
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 if(STOCK_LAMMPS)

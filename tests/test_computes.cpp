@@ -37,6 +37,14 @@ static LAMMPS_NS::LAMMPS *lmp_of(LammpsRun &lmp)
   return (LAMMPS_NS::LAMMPS *) lmp.handle;
 }
 
+// a fix by its ID (Modify::find_fix: in every LAMMPS version the plugin supports)
+static LAMMPS_NS::Fix *fix_of(LammpsRun &lmp, const std::string &id)
+{
+  auto modify = lmp_of(lmp)->modify;
+  const int ifix = modify->find_fix(id);
+  return ifix < 0 ? nullptr : modify->fix[ifix];
+}
+
 // the global vector of a compute (invoked by the library if not current)
 static std::vector<double> cvec(LammpsRun &lmp, const char *id, int n)
 {
@@ -200,7 +208,7 @@ TEST_P(Lattice, StatelessZAndXiFromFixAveTime)
     EXPECT_EQ(compute->vector[Z], zexp[k]);
   }
   // mean 18/5, sum of squared deviations 27.2 over the 5 samples of the fix
-  auto fix = LAMMPS_NS::GSCompat::fix_by_id(lmp_of(lmp)->modify, "zt");
+  auto fix = fix_of(lmp, "zt");
   ASSERT_NE(fix, nullptr);
   const double n = 5, zmean = fix->compute_vector(0), z2mean = fix->compute_vector(1);
   EXPECT_NEAR(zmean, 3.6, 1e-14);
@@ -467,7 +475,7 @@ TEST_P(Packing, WallForcesAndContactsAgreeWithStockLammps)
 
   auto t = wall(lmp, "top");
   auto b = wall(lmp, "bot");
-  auto frz = LAMMPS_NS::GSCompat::fix_by_id(lmp_of(lmp)->modify, "frz");
+  auto frz = fix_of(lmp, "frz");
   ASSERT_NE(frz, nullptr);
   const double fscale = std::fabs(t[FZ]) + std::fabs(b[FZ]);
   for (int k = 0; k < 3; k++)

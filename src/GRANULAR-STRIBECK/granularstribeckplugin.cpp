@@ -17,6 +17,9 @@
 #include "fix_restart_exact.h"
 #include "pair_gran_hertz_history_stribeck.h"
 #include "pair_gran_hertz_history_stribeck_opt.h"
+#ifdef GRANULAR_STRIBECK_OPENMP
+#include "pair_gran_hertz_history_stribeck_omp.h"
+#endif
 
 using namespace LAMMPS_NS;
 
@@ -37,6 +40,13 @@ static Pair *pair_gran_hertz_history_stribeck_opt_creator(LAMMPS *lmp)
 {
   return new PairGranHertzHistoryStribeckOpt(lmp);
 }
+
+#ifdef GRANULAR_STRIBECK_OPENMP
+static Pair *pair_gran_hertz_history_stribeck_omp_creator(LAMMPS *lmp)
+{
+  return new PairGranHertzHistoryStribeckOMP(lmp);
+}
+#endif
 
 static Compute *compute_contact_fluct_creator(LAMMPS *lmp, int argc, char **argv)
 {
@@ -90,6 +100,13 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.info = "gran/hertz/history/stribeck, compute() specialised at compile time v0.1";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_gran_hertz_history_stribeck_opt_creator;
   (*register_plugin)(&plugin, lmp);
+
+#ifdef GRANULAR_STRIBECK_OPENMP
+  plugin.name = "gran/hertz/history/stribeck/omp";
+  plugin.info = "gran/hertz/history/stribeck on OpenMP threads (OPENMP package) v0.1";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_gran_hertz_history_stribeck_omp_creator;
+  (*register_plugin)(&plugin, lmp);
+#endif
 
   plugin.style = "compute";
   plugin.name = "contact/fluct";

@@ -2,7 +2,7 @@
    GRANULAR-STRIBECK: what differs between the LAMMPS versions the plugin supports
    (tested: 29Sep2021 update 2, 4Feb2025, 4Jul2026), in one place.  The 2022 API (new
    neighbor requests, Comm::forward_comm/reverse_comm(Compute *), utils::missing_cmd_args,
-   Modify::get_compute_by_id, get_fix_by_id) is used from LAMMPS_VERSION_NUMBER 20220623 on; before it,
+   Modify::get_compute_by_id, Comm::forward_comm(Pair *)) is used from LAMMPS_VERSION_NUMBER 20220623 on; before it,
    the 29Sep2021 calls that do the same.
 ------------------------------------------------------------------------- */
 
@@ -15,6 +15,7 @@
 #include "fix.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "pair.h"
 #include "utils.h"
 
 #if LAMMPS_VERSION_NUMBER >= 20220623
@@ -72,6 +73,16 @@ namespace GSCompat {
 #endif
   }
 
+  // the per-atom data of a pair style (the rigid-body masses of the granular styles)
+  inline void forward_comm(Comm *comm, Pair *pair)
+  {
+#if GS_LAMMPS_2022_API
+    comm->forward_comm(pair);
+#else
+    comm->forward_comm_pair(pair);
+#endif
+  }
+
   inline void reverse_comm(Comm *comm, Compute *compute)
   {
 #if GS_LAMMPS_2022_API
@@ -88,16 +99,6 @@ namespace GSCompat {
 #else
     int icompute = modify->find_compute(id);
     return icompute < 0 ? nullptr : modify->compute[icompute];
-#endif
-  }
-
-  inline Fix *fix_by_id(Modify *modify, const std::string &id)
-  {
-#if GS_LAMMPS_2022_API
-    return modify->get_fix_by_id(id);
-#else
-    int ifix = modify->find_fix(id);
-    return ifix < 0 ? nullptr : modify->fix[ifix];
 #endif
   }
 

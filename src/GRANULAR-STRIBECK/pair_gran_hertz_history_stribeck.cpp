@@ -41,18 +41,6 @@ using namespace GranularStribeck;
 
 static constexpr char STYLE[] = "gran/hertz/history/stribeck";
 
-// the one LAMMPS version difference in this file: Comm::forward_comm_pair() became
-// Comm::forward_comm(Pair *) in 2022
-
-static inline void forward_comm_rigid_masses(Comm *comm, Pair *pair)
-{
-#if LAMMPS_VERSION_NUMBER >= 20220623
-  comm->forward_comm(pair);
-#else
-  comm->forward_comm_pair(pair);
-#endif
-}
-
 /* ---------------------------------------------------------------------- */
 
 PairGranHertzHistoryStribeck::PairGranHertzHistoryStribeck(LAMMPS *lmp) :
@@ -76,8 +64,7 @@ void PairGranHertzHistoryStribeck::compute(int eflag, int vflag)
 {
   int i,j,ii,jj,inum,jnum;
   double xtmp,ytmp,ztmp,delx,dely,delz,fx,fy,fz;
-  double radi,radj,radsum,rsq,r,rinv,factor_lj;
-  double mi,mj,meff,tor1,tor2,tor3;
+  double radi,radj,radsum,rsq,factor_lj;
   double evdwl;
   int *ilist,*jlist,*numneigh,**firstneigh;
   int *touch,**firsttouch;
@@ -107,17 +94,13 @@ void PairGranHertzHistoryStribeck::compute(int eflag, int vflag)
     for (i = 0; i < nlocal; i++)
       if (body[i] >= 0) mass_rigid[i] = mass_body[body[i]];
       else mass_rigid[i] = 0.0;
-    forward_comm_rigid_masses(comm, this);
+    GSCompat::forward_comm(comm, this);
   }
 
   double **x = atom->x;
-  double **v = atom->v;
   double **f = atom->f;
-  double **omega = atom->omega;
   double **torque = atom->torque;
   double *radius = atom->radius;
-  double *rmass = atom->rmass;
-  int *mask = atom->mask;
   int nlocal = atom->nlocal;
   int newton_pair = force->newton_pair;
   double *special_lj = force->special_lj;
@@ -168,79 +151,19 @@ void PairGranHertzHistoryStribeck::compute(int eflag, int vflag)
 
       } else {
         // STRIBECK: the contact of hertz_stribeck_contact.h (stock's operations, the cap
-        // mu(vrel) |F_N|), on the geometry, masses and history slot of this loop
+        // mu(vrel) |F_N|)
 
         Contact<double> c;
-        c.delx = delx;
-        c.dely = dely;
-        c.delz = delz;
-        c.r = r = sqrt(rsq);
-        c.rinv = rinv = 1.0/r;
-        c.rsqinv = 1.0/rsq;
-        c.radsum = radsum;
-
-        // meff = effective mass of pair of particles
-        // if I or J part of rigid body, use body mass
-        // if I or J is frozen, meff is other particle
-
-        mi = rmass[i];
-        mj = rmass[j];
-        if (fix_rigid) {
-          if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
-          if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
-        }
-
-        meff = effective_mass(mi,mj);
-        if (mask[i] & freeze_group_bit) meff = mj;
-        if (mask[j] & freeze_group_bit) meff = mi;
-        c.meff = meff;
-        c.polyhertz = hertz_factor(radi,radj,radsum,r);
-
-        // relative translational and rotational velocity, normal force
-
-        contact_normal(s,c,v[i][0]-v[j][0],v[i][1]-v[j][1],v[i][2]-v[j][2],
-                       radi*omega[i][0] + radj*omega[j][0],
-                       radi*omega[i][1] + radj*omega[j][1],
-                       radi*omega[i][2] + radj*omega[j][2]);
-
-        // shear history effects, tangential force, rescaled to the cap if needed
-
+        contact_setup(s,i,j,delx,dely,delz,rsq,radsum,c);
         touch[jj] = 1;
         shear = &allshear[3*jj];
-        const double shrsq = contact_history<1>(s,c,shearupdate,shear[0],shear[1],shear[2]);
-        contact_tangential<1,1>(s,c,shear[0],shear[1],shear[2]);
-        contact_cap<1>(s,c,shrsq,shear[0],shear[1],shear[2]);
-
-        // forces & torques
-
-        contact_force(c,fx,fy,fz,tor1,tor2,tor3);
-        fx *= factor_lj;
-        fy *= factor_lj;
-        fz *= factor_lj;
-        f[i][0] += fx;
-        f[i][1] += fy;
-        f[i][2] += fz;
-
-        tor1 *= factor_lj;
-        tor2 *= factor_lj;
-        tor3 *= factor_lj;
-        torque[i][0] -= radi*tor1;
-        torque[i][1] -= radi*tor2;
-        torque[i][2] -= radi*tor3;
-
-        if (newton_pair || j < nlocal) {
-          f[j][0] -= fx;
-          f[j][1] -= fy;
-          f[j][2] -= fz;
-          torque[j][0] -= radj*tor1;
-          torque[j][1] -= radj*tor2;
-          torque[j][2] -= radj*tor3;
-        }
+        contact_apply(s,i,j,shearupdate,newton_pair,nlocal,factor_lj,shear,c,f,torque,
+                      fx,fy,fz);
 
         // STRIBECK: elastic energy of the contact, Hertz normal + tangential spring
 
         if (eflag_either)
-          evdwl = factor_lj * hertz_elastic_energy(kn,kt,c.polyhertz,radsum-r,shear);
+          evdwl = factor_lj * hertz_elastic_energy(kn,kt,c.polyhertz,radsum-c.r,shear);
 
         if (evflag) ev_tally_xyz(i,j,nlocal,newton_pair,
                                  evdwl,0.0,fx,fy,fz,delx,dely,delz);
@@ -353,7 +276,7 @@ double PairGranHertzHistoryStribeck::single(int i, int j, int /*itype*/, int /*j
                                             double /*factor_coul*/, double /*factor_lj*/,
                                             double &fforce)
 {
-  double radi,radj,radsum,r,mi,mj,meff;
+  double radi,radj,radsum;
 
   double *radius = atom->radius;
   radi = radius[i];
@@ -370,42 +293,8 @@ double PairGranHertzHistoryStribeck::single(int i, int j, int /*itype*/, int /*j
 
   const HertzSettings s = contact_settings();
   double **x = atom->x;
-  double **v = atom->v;
-  double **omega = atom->omega;
   Contact<double> c;
-  c.delx = x[i][0] - x[j][0];
-  c.dely = x[i][1] - x[j][1];
-  c.delz = x[i][2] - x[j][2];
-  c.r = r = sqrt(rsq);
-  c.rinv = 1.0/r;
-  c.rsqinv = 1.0/rsq;
-  c.radsum = radsum;
-
-  // meff = effective mass of pair of particles
-  // if I or J part of rigid body, use body mass
-  // if I or J is frozen, meff is other particle
-
-  double *rmass = atom->rmass;
-  int *mask = atom->mask;
-
-  mi = rmass[i];
-  mj = rmass[j];
-  if (fix_rigid) {
-    // NOTE: ensure mass_rigid is current for owned+ghost atoms?
-    if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
-    if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
-  }
-
-  meff = effective_mass(mi,mj);
-  if (mask[i] & freeze_group_bit) meff = mj;
-  if (mask[j] & freeze_group_bit) meff = mi;
-  c.meff = meff;
-  c.polyhertz = hertz_factor(radi,radj,radsum,r);
-
-  contact_normal(s,c,v[i][0]-v[j][0],v[i][1]-v[j][1],v[i][2]-v[j][2],
-                 radi*omega[i][0] + radj*omega[j][0],
-                 radi*omega[i][1] + radj*omega[j][1],
-                 radi*omega[i][2] + radj*omega[j][2]);
+  contact_setup(s,i,j,x[i][0]-x[j][0],x[i][1]-x[j][1],x[i][2]-x[j][2],rsq,radsum,c);
 
   // shear history effects
   // neighprev = index of found neigh on previous call
@@ -460,7 +349,7 @@ double PairGranHertzHistoryStribeck::single(int i, int j, int /*itype*/, int /*j
 
   // STRIBECK: return the elastic energy, as compute() tallies it
 
-  return hertz_elastic_energy(kn,kt,c.polyhertz,radsum-r,shear);
+  return hertz_elastic_energy(kn,kt,c.polyhertz,radsum-c.r,shear);
 }
 
 /* ----------------------------------------------------------------------

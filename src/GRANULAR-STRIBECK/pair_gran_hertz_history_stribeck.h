@@ -16,8 +16,11 @@ PairStyle(gran/hertz/history/stribeck,PairGranHertzHistoryStribeck);
 #ifndef LMP_PAIR_GRAN_HERTZ_HISTORY_STRIBECK_H
 #define LMP_PAIR_GRAN_HERTZ_HISTORY_STRIBECK_H
 
+#include "atom.h"
 #include "pair_gran_hertz_history.h"
 #include "hertz_stribeck_contact.h"
+
+#include <cmath>
 
 namespace LAMMPS_NS {
 
@@ -38,7 +41,106 @@ class PairGranHertzHistoryStribeck : public PairGranHertzHistory {
   double vc;    // onset speed of the weakening, +infinity for none
 
   GranularStribeck::HertzSettings contact_settings() const;
+
+  // the loops' side of a touching pair i, j (del = x_i - x_j, rsq < radsum^2; compute(),
+  // single() and the /omp variant): its geometry, masses, velocities and normal force
+  void contact_setup(const GranularStribeck::HertzSettings &, int i, int j, double delx,
+                     double dely, double delz, double rsq, double radsum,
+                     GranularStribeck::Contact<double> &) const;
+  // then, in compute(): the history advanced and capped, force and torque (times
+  // factor_lj) added to f and torque of i, and of j if newton_pair or j is owned
+  void contact_apply(const GranularStribeck::HertzSettings &, int i, int j, int shearupdate,
+                     int newton_pair, int nlocal, double factor_lj, double *shear,
+                     GranularStribeck::Contact<double> &, double **f, double **torque,
+                     double &fx, double &fy, double &fz) const;
 };
+
+/* ----------------------------------------------------------------------
+   inline: the loops of compute() and of the /omp variant call them per contact
+------------------------------------------------------------------------- */
+
+inline void PairGranHertzHistoryStribeck::contact_setup(const GranularStribeck::HertzSettings &s,
+                                                        int i, int j, double delx, double dely,
+                                                        double delz, double rsq, double radsum,
+                                                        GranularStribeck::Contact<double> &c) const
+{
+  using namespace GranularStribeck;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  double **v = atom->v;
+  double **omega = atom->omega;
+  const double radi = radius[i], radj = radius[j];
+  c.delx = delx;
+  c.dely = dely;
+  c.delz = delz;
+  c.r = sqrt(rsq);
+  c.rinv = 1.0 / c.r;
+  c.rsqinv = 1.0 / rsq;
+  c.radsum = radsum;
+
+  // meff = effective mass of pair of particles
+  // if I or J part of rigid body, use body mass
+  // if I or J is frozen, meff is other particle
+
+  double mi = rmass[i];
+  double mj = rmass[j];
+  if (fix_rigid) {
+    if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
+    if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
+  }
+  c.meff = effective_mass(mi, mj);
+  if (atom->mask[i] & freeze_group_bit) c.meff = mj;
+  if (atom->mask[j] & freeze_group_bit) c.meff = mi;
+  c.polyhertz = hertz_factor(radi, radj, radsum, c.r);
+
+  // relative translational and rotational velocity, normal force
+
+  contact_normal(s, c, v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2],
+                 radi * omega[i][0] + radj * omega[j][0], radi * omega[i][1] + radj * omega[j][1],
+                 radi * omega[i][2] + radj * omega[j][2]);
+}
+
+inline void PairGranHertzHistoryStribeck::contact_apply(
+    const GranularStribeck::HertzSettings &s, int i, int j, int shearupdate, int newton_pair,
+    int nlocal, double factor_lj, double *shear, GranularStribeck::Contact<double> &c,
+    double **f, double **torque, double &fx, double &fy, double &fz) const
+{
+  using namespace GranularStribeck;
+
+  // shear history effects, tangential force, rescaled to the cap if needed
+
+  const double shrsq = contact_history<1>(s, c, shearupdate, shear[0], shear[1], shear[2]);
+  contact_tangential<1, 1>(s, c, shear[0], shear[1], shear[2]);
+  contact_cap<1>(s, c, shrsq, shear[0], shear[1], shear[2]);
+
+  // forces & torques
+
+  double tor1, tor2, tor3;
+  contact_force(c, fx, fy, fz, tor1, tor2, tor3);
+  fx *= factor_lj;
+  fy *= factor_lj;
+  fz *= factor_lj;
+  f[i][0] += fx;
+  f[i][1] += fy;
+  f[i][2] += fz;
+
+  tor1 *= factor_lj;
+  tor2 *= factor_lj;
+  tor3 *= factor_lj;
+  const double radi = atom->radius[i], radj = atom->radius[j];
+  torque[i][0] -= radi * tor1;
+  torque[i][1] -= radi * tor2;
+  torque[i][2] -= radi * tor3;
+
+  if (newton_pair || j < nlocal) {
+    f[j][0] -= fx;
+    f[j][1] -= fy;
+    f[j][2] -= fz;
+    torque[j][0] -= radj * tor1;
+    torque[j][1] -= radj * tor2;
+    torque[j][2] -= radj * tor3;
+  }
+}
 
 }    // namespace LAMMPS_NS
 
