@@ -6,11 +6,10 @@
 #   - CH (stock gran/hertz/history): LAMMPS runs its /omp variant gran/hertz/history/omp on
 #     2 threads ("Last active /omp style is pair_style gran/hertz/history/omp") and fix
 #     nve/sphere/omp;
-#   - SH (gran/hertz/history/stribeck, which has no /omp variant): LAMMPS looks for
-#     gran/hertz/history/stribeck/omp, does not find it and silently runs the plain style
-#     (Force::new_pair tries STYLE/SUFFIX, then STYLE; the only word is the OPENMP package's
-#     "No /omp style for force computation currently active" at each run), while the fixes
-#     still take their /omp variants (fix nve/sphere/omp);
+#   - SH (gran/hertz/history/stribeck): LAMMPS runs the plugin's
+#     gran/hertz/history/stribeck/omp on 2 threads ("Last active /omp style is pair_style
+#     gran/hertz/history/stribeck/omp") and fix nve/sphere/omp (before that variant existed
+#     SH silently ran its serial style here; tests/omp_stribeck.sh tests the variant);
 #   - both agree with their runs without suffix to round-off (1e-6 of each thermo column's
 #     scale; measured below and in doc/reliability.md).
 # Exit 77 (skipped) when this LAMMPS has no OPENMP package.
@@ -88,11 +87,10 @@ grep -q "^Last active /omp style is pair_style gran/hertz/history/omp" log.ch_om
 grep -q "pair gran/hertz/history/omp, perpetual" log.ch_omp \
   || fail "ch_omp: stock's gran/hertz/history/omp did not run"
 grep -q "^Loading plugin: gran/hertz/history with Stribeck" log.sh_omp || fail "sh_omp: plugin not loaded"
-grep -q "pair gran/hertz/history/stribeck, perpetual" log.sh_omp \
-  || fail "sh_omp: the plain gran/hertz/history/stribeck did not run"
-grep -q "^No /omp style for force computation currently active" log.sh_omp \
-  || fail "sh_omp: LAMMPS did not say that no /omp force style is active"
-if grep -q "gran/hertz/history/stribeck/omp" log.sh_omp; then fail "sh_omp: a /omp SH style?"; fi
+grep -q "pair gran/hertz/history/stribeck/omp, perpetual" log.sh_omp \
+  || fail "sh_omp: gran/hertz/history/stribeck/omp did not run"
+grep -q "^Last active /omp style is pair_style gran/hertz/history/stribeck/omp" log.sh_omp \
+  || fail "sh_omp: LAMMPS does not report gran/hertz/history/stribeck/omp as the active /omp style"
 
 # with and without the suffix: equal to round-off over the 300 steps.  Each column's
 # difference is taken relative to the largest |value| of that column in the run (pxz
@@ -114,6 +112,5 @@ compare ch ch_omp || fail "CH: gran/hertz/history/omp differs from the plain sty
 compare sh sh_omp || fail "SH: -sf omp changed the numbers beyond round-off"
 # SH at Vc 0.06 is not CH: the comparisons could fail
 if cmp -s thermo.ch thermo.sh; then fail "SH at Vc 0.06 gives CH's numbers"; fi
-echo "ok: CH ran gran/hertz/history/omp on 2 threads; SH (no /omp variant) ran the plain" \
-     "gran/hertz/history/stribeck, LAMMPS saying only 'No /omp style for force computation" \
-     "currently active'; both agree with their runs without suffix to round-off"
+echo "ok: CH ran gran/hertz/history/omp and SH gran/hertz/history/stribeck/omp on 2" \
+     "threads; both agree with their runs without suffix to round-off"

@@ -36,6 +36,7 @@
 #include "neighbor.h"
 #include "pair_gran_hertz_history.h"
 #include "pair_gran_hooke_history.h"
+#include "random_park.h"
 #include "update.h"
 
 #include <algorithm>
@@ -47,22 +48,31 @@ using namespace LAMMPS_NS;
 
 namespace {
 
-// the settings of the stock granular pair styles are protected members without extract();
-// a pointer to member named through a derived class reads them from any such pair
+// the settings of the granular pair style: the plugin's style by extract(), a stock one
+// through the accessor of gs_lammps_compat.h
 
-struct GranSettings : public PairGranHookeHistory {
-  static double PairGranHookeHistory::*m_kn() { return &GranSettings::kn; }
-  static double PairGranHookeHistory::*m_kt() { return &GranSettings::kt; }
-  static double PairGranHookeHistory::*m_gamman() { return &GranSettings::gamman; }
-  static double PairGranHookeHistory::*m_gammat() { return &GranSettings::gammat; }
-  static double PairGranHookeHistory::*m_xmu() { return &GranSettings::xmu; }
-  static int PairGranHookeHistory::*m_freeze_group_bit() { return &GranSettings::freeze_group_bit; }
-};
+GSCompat::GranSettings settings_of(Pair *pair)
+{
+  int dim;
+  auto kn = (double *) pair->extract("kn", dim);
+  if (kn)
+    return {*kn,
+            *(double *) pair->extract("kt", dim),
+            *(double *) pair->extract("gamman", dim),
+            *(double *) pair->extract("gammat", dim),
+            *(double *) pair->extract("mu0", dim),
+            *(int *) pair->extract("freeze_group_bit", dim)};
+  return GSCompat::stock_gran_settings(dynamic_cast<PairGranHookeHistory *>(pair));
+}
 
 // a translation plus a rotation of a solid sphere moves its contact point tangentially with
 // the compliance 1/m + R^2/I = 3.5/m
 
 constexpr double TANGENTIAL = 3.5;
+
+// seed of the start vector of the power iteration
+
+constexpr int SEED = 482913;
 
 // columns of the per-atom sums of the Gershgorin bound
 
@@ -201,14 +211,10 @@ void ComputeDtGranular::evaluate()
 
   if (update->whichflag && last == update->ntimestep) return;
 
-  auto gran = dynamic_cast<PairGranHookeHistory *>(pair);
   const bool hertz = dynamic_cast<PairGranHertzHistory *>(pair) != nullptr;
-  const double kn = gran->*GranSettings::m_kn();
-  const double kt = gran->*GranSettings::m_kt();
-  const double gamman = gran->*GranSettings::m_gamman();
-  const double gammat = gran->*GranSettings::m_gammat();
-  const double xmu = gran->*GranSettings::m_xmu();
-  const int freeze = gran->*GranSettings::m_freeze_group_bit();
+  const GSCompat::GranSettings gs = settings_of(pair);
+  const double kn = gs.kn, kt = gs.kt, gamman = gs.gamman, gammat = gs.gammat, xmu = gs.xmu;
+  const int freeze = gs.freeze_group_bit;
 
   // the tangential spring acts only where friction can hold it
 
@@ -377,8 +383,7 @@ void ComputeDtGranular::evaluate()
 
 double ComputeDtGranular::power(const std::vector<double> &w)
 {
-  const auto gran = dynamic_cast<PairGranHookeHistory *>(pair);
-  const int freeze = gran->*GranSettings::m_freeze_group_bit();
+  const int freeze = settings_of(pair).freeze_group_bit;
   double *rmass = atom->rmass;
   int *mask = atom->mask;
   tagint *tag = atom->tag;
@@ -387,11 +392,19 @@ double ComputeDtGranular::power(const std::vector<double> &w)
   const int newton = force->newton_pair;
   const int ncontact = ci.size();
 
-  for (int i = 0; i < nlocal; i++)
+  // the start: uniform in [-0.5, 0.5) per component, from LAMMPS' RanPark seeded by the
+  // atom's ID (reset(seed, coord) hashes the seed with its "coordinates"), so the same on
+  // any number of ranks
+
+  RanPark random(lmp, SEED);
+  for (int i = 0; i < nlocal; i++) {
+    double id[3] = {(double) tag[i], 0.0, 0.0};
+    random.reset(SEED, id);
     for (int d = 0; d < 3; d++) {
-      const double s = sin(12.9898 * tag[i] + 78.233 * (d + 1)) * 43758.5453;
-      uvec[i][d] = (mask[i] & freeze) ? 0.0 : s - floor(s) - 0.5;
+      const double u = random.uniform() - 0.5;
+      uvec[i][d] = (mask[i] & freeze) ? 0.0 : u;
     }
+  }
 
   double lambda = 0.0;
   for (int it = 0; it < niter; it++) {

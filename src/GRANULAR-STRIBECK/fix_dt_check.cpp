@@ -106,9 +106,22 @@ void FixDtCheck::end_of_step()
 
 /* ---------------------------------------------------------------------- */
 
+// the time unit of a units style (LAMMPS doc units.rst), for the messages
+
+static const char *time_unit(const char *units)
+{
+  if (strcmp(units, "lj") == 0) return "tau";
+  if (strcmp(units, "real") == 0 || strcmp(units, "electron") == 0) return "fs";
+  if (strcmp(units, "metal") == 0) return "ps";
+  if (strcmp(units, "micro") == 0) return "us";
+  if (strcmp(units, "nano") == 0) return "ns";
+  return "s";    // si, cgs
+}
+
 void FixDtCheck::check()
 {
   const double dt = update->dt;
+  const char *tu = time_unit(update->unit_style);
   const bigint step = update->ntimestep;
 
   bigint nlocal = atom->nlocal, natoms;
@@ -116,11 +129,11 @@ void FixDtCheck::check()
   if (natoms != natoms0) {
     if (limit > 0.0)
       error->all(FLERR,
-                 "Lost atoms at step {}: {} of {} left; timestep {:.6g} s, {:.3g} x the "
-                 "stable limit {:.6g} s of compute {} at the last check",
-                 step, natoms, natoms0, dt, dt / limit, limit, idcompute);
-    error->all(FLERR, "Lost atoms at step {}: {} of {} left; timestep {:.6g} s", step, natoms,
-               natoms0, dt);
+                 "Lost atoms at step {}: {} of {} left; timestep {:.6g} {}, {:.3g} x the "
+                 "stable limit {:.6g} {} of compute {} at the last check",
+                 step, natoms, natoms0, dt, tu, dt / limit, limit, tu, idcompute);
+    error->all(FLERR, "Lost atoms at step {}: {} of {} left; timestep {:.6g} {}", step, natoms,
+               natoms0, dt, tu);
   }
 
   double **x = atom->x;
@@ -133,9 +146,9 @@ void FixDtCheck::check()
   MPI_Allreduce(&bad, &anybad, 1, MPI_LMP_TAGINT, MPI_MAX, world);
   if (anybad)
     error->all(FLERR,
-               "Atom {} has a non-finite position or velocity at step {}; timestep {:.6g} s, "
-               "stable limit {:.6g} s of compute {} at the last check",
-               anybad, step, dt, limit, idcompute);
+               "Atom {} has a non-finite position or velocity at step {}; timestep {:.6g} {}, "
+               "stable limit {:.6g} {} of compute {} at the last check",
+               anybad, step, dt, tu, limit, tu, idcompute);
 
   // the limit on every nlimit-th check, the first of a run included
 
@@ -153,10 +166,10 @@ void FixDtCheck::check()
     }
     const double *info = compute->vector;
     error->all(FLERR,
-               "Timestep {:.6g} s exceeds {} x the stable limit {:.6g} s of compute {} at step "
-               "{} ({:.3g} x; damping part {:.4g} s, elastic part {:.4g} s, grain {} with {} "
-               "contacts, largest overlap {:.4g}): lower the timestep",
-               dt, factor, limit, idcompute, step, dt / limit, info[1], info[2],
+               "Timestep {:.6g} {} exceeds {} x the stable limit {:.6g} {} of compute {} at "
+               "step {} ({:.3g} x; damping part {:.4g} {}, elastic part {:.4g} {}, grain {} "
+               "with {} contacts, largest overlap {:.4g}): lower the timestep",
+               dt, tu, factor, limit, tu, idcompute, step, dt / limit, info[1], tu, info[2], tu,
                (tagint) info[4], (int) info[5], info[6]);
   }
 }

@@ -53,20 +53,13 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-namespace {
-// values per contact of a neighbour history fix (protected there; get_dnum() is not in
-// every LAMMPS version this plugin supports)
-struct NeighHistoryDnum : public FixNeighHistory {
-  static int get(FixNeighHistory *f) { return f->*(&NeighHistoryDnum::dnum); }
-};
-}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 FixRestartExact::FixRestartExact(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), every(0), avoid(0), next(0), last_nextsort(0), file(nullptr),
-    idsave(nullptr), fsave(nullptr), nsave(0), ft(nullptr), saved(nullptr), from(nullptr),
-    restored_step_read(0.0), restored(0), restored_step(0), nwritten(0), ncontact_file(0.0)
+    idsave(nullptr), fsave(nullptr), nsave(0), ft(nullptr), saved_step(0), saved(nullptr),
+    from(nullptr), restored(0), restored_step(0), ncontact_file(0.0)
 {
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix restart/exact", error);
   every = utils::bnumeric(FLERR, arg[3], false, lmp);
@@ -106,8 +99,8 @@ FixRestartExact::FixRestartExact(LAMMPS *lmp, int narg, char **arg) :
   nevery = 1;
   maxexchange = 6;
 
-  saved = new double[2 + nsave];
-  for (int k = 0; k < 2 + nsave; k++) saved[k] = 0.0;
+  saved = new double[1 + nsave];
+  for (int k = 0; k < 1 + nsave; k++) saved[k] = 0.0;
   from = new double[1 + nsave];
   for (int k = 0; k < 1 + nsave; k++) from[k] = 0.0;
 
@@ -169,7 +162,7 @@ void FixRestartExact::history(bool save)
     auto *fh = dynamic_cast<FixNeighHistory *>(modify->fix[ifix]);
     if (!fh || !fh->pair || !fh->pair->list) continue;
     NeighList *list = fh->pair->list;
-    const int dnum = NeighHistoryDnum::get(fh);
+    const int dnum = GSCompat::neigh_history_dnum(fh);
     for (int ii = 0; ii < list->inum; ii++) {
       const int i = list->ilist[ii];
       const int jnum = list->numneigh[i];
@@ -290,18 +283,13 @@ void FixRestartExact::write_file()
     ft[i][4] = torque[i][1];
     ft[i][5] = torque[i][2];
   }
-  saved[0] = (double) update->ntimestep;
-  saved[1] = (double) (++nwritten);
+  saved_step = update->ntimestep;
   ncontact_file = ncontacts();
-  for (int k = 0; k < nsave; k++) saved[2 + k] = fsave->compute_vector(k);
+  for (int k = 0; k < nsave; k++) saved[k] = fsave->compute_vector(k);
 
   std::string part = std::string(file) + ".part";
   WriteRestart writer(lmp);
-#if LAMMPS_VERSION_NUMBER >= 20230328
-  writer.multiproc_options(0, 0, nullptr);
-#else
-  writer.multiproc_options(0, 0, 0, nullptr);
-#endif
+  GSCompat::restart_options_single_file(writer);
   writer.write(part);
   if (comm->me == 0 && rename(part.c_str(), file) != 0)
     error->one(FLERR, "Fix restart/exact: cannot rename {} to {}: {}", part, file,
@@ -313,7 +301,7 @@ void FixRestartExact::write_file()
 
 double FixRestartExact::compute_vector(int n)
 {
-  if (n == 0) return restored_step_read;
+  if (n == 0) return (double) restored_step;
   return from[n - 1];
 }
 
@@ -326,9 +314,9 @@ void FixRestartExact::write_restart(FILE *fp)
   int n = 3 + nsave;
   double *list = new double[n];
   list[0] = nsave;
-  list[1] = saved[0];
+  list[1] = (double) saved_step;
   list[2] = ncontact_file;
-  for (int k = 0; k < nsave; k++) list[3 + k] = saved[2 + k];
+  for (int k = 0; k < nsave; k++) list[3 + k] = saved[k];
   if (comm->me == 0) {
     int size = n * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
@@ -345,7 +333,6 @@ void FixRestartExact::restart(char *buf)
     error->all(FLERR, "Fix restart/exact: the restart file saved {} values, this fix saves {}",
                n, nsave);
   restored_step = static_cast<bigint>(list[1]);
-  restored_step_read = list[1];
   ncontact_file = list[2];
   for (int k = 0; k < nsave; k++) from[k] = list[3 + k];
   restored = 1;

@@ -62,12 +62,11 @@ class FixRestartExact : public Fix {
   int nsave;
 
   double **ft;           // per atom: force and torque at the step of the file
-  double *saved;         // [0] step of the file, [1] number of files, [2..] saved vector
+  bigint saved_step;     // step of the file written last
+  double *saved;         // the saved vector at that step
   double *from;          // the saved vector of the file this run was read from
-  double restored_step_read;  // the step of that file, 0: none
   int restored;          // per-atom and global data came from a restart file
-  bigint restored_step;
-  int nwritten;
+  bigint restored_step;  // the step of that file, 0: none
 
   std::vector<int> hflag;     // contact histories after the setup's neighbour build
   std::vector<double> hvalue;

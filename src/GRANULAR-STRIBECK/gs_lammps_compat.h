@@ -15,7 +15,9 @@
 #include "fix.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "fix_neigh_history.h"
 #include "pair.h"
+#include "pair_gran_hooke_history.h"
 #include "utils.h"
 
 #if LAMMPS_VERSION_NUMBER >= 20220623
@@ -100,6 +102,53 @@ namespace GSCompat {
     int icompute = modify->find_compute(id);
     return icompute < 0 ? nullptr : modify->compute[icompute];
 #endif
+  }
+
+  // LAMMPS_VERSION_NUMBER 20230328 dropped an argument of WriteRestart::multiproc_options:
+  // one file written by rank 0 (template: write_restart.h stays in the files that use it)
+  template <class W> inline void restart_options_single_file(W &writer)
+  {
+#if LAMMPS_VERSION_NUMBER >= 20230328
+    writer.multiproc_options(0, 0, nullptr);
+#else
+    writer.multiproc_options(0, 0, 0, nullptr);
+#endif
+  }
+
+  /* --------------------------------------------------------------------
+     Protected members of stock classes that LAMMPS gives no accessor for, read in this one
+     place by a pointer to member named through a derived class (legal C++: a derived
+     class may name its base's protected members).  The plugin's own styles answer
+     extract() instead.
+  -------------------------------------------------------------------- */
+
+  // the settings of a gran/hooke, gran/hooke/history or gran/hertz/history pair style
+  // (kn, kt as the pair uses them: divided by nktv2p)
+  struct GranSettings {
+    double kn, kt, gamman, gammat, xmu;
+    int freeze_group_bit;
+  };
+
+  inline GranSettings stock_gran_settings(PairGranHookeHistory *pair)
+  {
+    struct Access : public PairGranHookeHistory {
+      static GranSettings of(PairGranHookeHistory *p)
+      {
+        return {p->*(&Access::kn),     p->*(&Access::kt),  p->*(&Access::gamman),
+                p->*(&Access::gammat), p->*(&Access::xmu), p->*(&Access::freeze_group_bit)};
+      }
+    };
+    return Access::of(pair);
+  }
+
+  // values per contact of a neighbour history fix (get_dnum() is not in every LAMMPS
+  // version this plugin supports)
+  inline int neigh_history_dnum(FixNeighHistory *fix)
+  {
+    struct Access : public FixNeighHistory {
+      static int of(FixNeighHistory *f) { return f->*(&Access::dnum); }
+    };
+    return Access::of(fix);
   }
 
 }    // namespace GSCompat

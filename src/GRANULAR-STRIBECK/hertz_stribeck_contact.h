@@ -39,6 +39,15 @@ namespace GranularStribeck {
 // likewise v_T^2 <= CAPMARGIN * Vc^2 proves v_T <= Vc.  Below TINY the squares lose
 // relative precision (subnormals): then the stock computation is done.
 
+// the contact functions are inlined into every loop (the compiler would otherwise keep the
+// larger ones, and the loop's accumulators, out of line)
+
+#if defined(__GNUC__)
+#define GS_INLINE inline __attribute__((always_inline))
+#else
+#define GS_INLINE inline
+#endif
+
 static constexpr double CAPMARGIN = 1.0 - 1.0e-14;
 static constexpr double TINY = 1.0e-290;
 
@@ -70,11 +79,11 @@ template <> struct Lanes<double> {
   static void set(double &a, int, double x) { a = x; }
 };
 
-inline double vsqrt(double a)
+GS_INLINE double vsqrt(double a)
 {
   return sqrt(a);
 }
-inline double vabs(double a)
+GS_INLINE double vabs(double a)
 {
   return fabs(a);
 }
@@ -86,7 +95,7 @@ inline double vabs(double a)
 #define GS_CONTACT_LANES 1
 typedef double v2d __attribute__((vector_size(16)));
 typedef long long v2l __attribute__((vector_size(16)));
-inline v2d vsqrt(v2d a)
+GS_INLINE v2d vsqrt(v2d a)
 {
 #if defined(__SSE2__)
   return (v2d) _mm_sqrt_pd((__m128d) a);
@@ -94,7 +103,7 @@ inline v2d vsqrt(v2d a)
   return v2d{sqrt(a[0]), sqrt(a[1])};
 #endif
 }
-inline v2d vabs(v2d a)
+GS_INLINE v2d vabs(v2d a)
 {
   const v2l mask = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
   return (v2d) ((v2l) a & mask);
@@ -105,11 +114,11 @@ inline v2d vabs(v2d a)
 
 // Hertz factor sqrt(delta Reff) and the effective mass (before rigid bodies and freeze)
 
-template <class T> inline T hertz_factor(T radi, T radj, T radsum, T r)
+template <class T> GS_INLINE T hertz_factor(T radi, T radj, T radsum, T r)
 {
   return vsqrt((radsum - r) * radi * radj / radsum);
 }
-template <class T> inline T effective_mass(T mi, T mj)
+template <class T> GS_INLINE T effective_mass(T mi, T mj)
 {
   return mi * mj / (mi + mj);
 }
@@ -133,7 +142,7 @@ template <class T> struct Contact {
 ------------------------------------------------------------------------- */
 
 template <class T>
-inline void contact_normal(const HertzSettings &s, Contact<T> &c, T vr1, T vr2, T vr3,
+GS_INLINE void contact_normal(const HertzSettings &s, Contact<T> &c, T vr1, T vr2, T vr3,
                            T wsum1, T wsum2, T wsum3)
 {
   c.vnnr = vr1 * c.delx + vr2 * c.dely + vr3 * c.delz;
@@ -169,7 +178,7 @@ inline void contact_normal(const HertzSettings &s, Contact<T> &c, T vr1, T vr2, 
 ------------------------------------------------------------------------- */
 
 template <int TDAMP, class T>
-inline T contact_history(const HertzSettings &s, const Contact<T> &c, int shearupdate, T &s1,
+GS_INLINE T contact_history(const HertzSettings &s, const Contact<T> &c, int shearupdate, T &s1,
                          T &s2, T &s3)
 {
   if (shearupdate) {
@@ -195,7 +204,7 @@ inline T contact_history(const HertzSettings &s, const Contact<T> &c, int shearu
 ------------------------------------------------------------------------- */
 
 template <int TDAMP, int STRIBECK, class T>
-inline void contact_tangential(const HertzSettings &s, Contact<T> &c, T s1, T s2, T s3)
+GS_INLINE void contact_tangential(const HertzSettings &s, Contact<T> &c, T s1, T s2, T s3)
 {
   if (TDAMP) {
     c.fs1 = -c.polyhertz * (s.kt * s1 + c.meff * s.gammat * c.vtr1);
@@ -217,12 +226,11 @@ inline void contact_tangential(const HertzSettings &s, Contact<T> &c, T s1, T s2
   }
 }
 
-// |F_T| > fn, decided as sqrt(fsq) > fn; fs = sqrt(fsq) when it had to be taken, else
-// left alone
+// |F_T| > fn, decided as sqrt(fsq) > fn (fnsq_lo = CAPMARGIN fn^2); fs = sqrt(fsq) when
+// it had to be taken, else left alone
 
-inline bool over_cap(double fsq, double fn, double &fs)
+GS_INLINE bool over_cap(double fsq, double fnsq_lo, double fn, double &fs)
 {
-  const double fnsq_lo = fn * fn * CAPMARGIN;
   if (fsq > fnsq_lo || fnsq_lo < TINY) {
     fs = sqrt(fsq);
     return fs > fn;
@@ -236,13 +244,14 @@ inline bool over_cap(double fsq, double fn, double &fs)
 ------------------------------------------------------------------------- */
 
 template <int TDAMP, class T>
-inline void contact_cap(const HertzSettings &s, Contact<T> &c, T shrsq, T &s1, T &s2, T &s3)
+GS_INLINE void contact_cap(const HertzSettings &s, Contact<T> &c, T shrsq, T &s1, T &s2, T &s3)
 {
   const T fsq = c.fs1 * c.fs1 + c.fs2 * c.fs2 + c.fs3 * c.fs3;
+  const T fnsq_lo = c.fn * c.fn * CAPMARGIN;
   for (int l = 0; l < Lanes<T>::n; l++) {
     double fs = 0.0;
     const double fn = Lanes<T>::get(c.fn, l);
-    if (!over_cap(Lanes<T>::get(fsq, l), fn, fs)) continue;
+    if (!over_cap(Lanes<T>::get(fsq, l), Lanes<T>::get(fnsq_lo, l), fn, fs)) continue;
     double fs1 = 0.0, fs2 = 0.0, fs3 = 0.0;
     if (Lanes<T>::get(shrsq, l) != 0.0) {
       double sh1 = Lanes<T>::get(s1, l), sh2 = Lanes<T>::get(s2, l), sh3 = Lanes<T>::get(s3, l);
@@ -277,7 +286,7 @@ inline void contact_cap(const HertzSettings &s, Contact<T> &c, T shrsq, T &s1, T
 ------------------------------------------------------------------------- */
 
 template <class T>
-inline void contact_force(const Contact<T> &c, T &fx, T &fy, T &fz, T &tor1, T &tor2, T &tor3)
+GS_INLINE void contact_force(const Contact<T> &c, T &fx, T &fy, T &fz, T &tor1, T &tor2, T &tor3)
 {
   fx = c.delx * c.ccel + c.fs1;
   fy = c.dely * c.ccel + c.fs2;

@@ -353,23 +353,20 @@ double PairGranHertzHistoryStribeck::single(int i, int j, int /*itype*/, int /*j
 }
 
 /* ----------------------------------------------------------------------
-   the settings a contact uses (hertz_stribeck_contact.h)
-------------------------------------------------------------------------- */
-
-HertzSettings PairGranHertzHistoryStribeck::contact_settings() const
-{
-  return HertzSettings(kn, kt, gamman, gammat, xmu, vc, dt, limit_damping);
-}
-
-/* ----------------------------------------------------------------------
-   mu0, vc (doubles) and limit_damping (int), computes and library callers
+   the settings, for computes and library callers: kn, kt (as used: divided by nktv2p),
+   gamman, gammat, mu0, vc (doubles); limit_damping, freeze_group_bit (ints)
 ------------------------------------------------------------------------- */
 
 void *PairGranHertzHistoryStribeck::extract(const char *str, int &dim)
 {
   dim = 0;
+  if (strcmp(str, "kn") == 0) return (void *) &kn;
+  if (strcmp(str, "kt") == 0) return (void *) &kt;
+  if (strcmp(str, "gamman") == 0) return (void *) &gamman;
+  if (strcmp(str, "gammat") == 0) return (void *) &gammat;
   if (strcmp(str, "mu0") == 0) return (void *) &xmu;
   if (strcmp(str, "vc") == 0) return (void *) &vc;
-  if (strcmp(str, "limit_damping") == 0) return (void *) &limit_damping;    // an int
+  if (strcmp(str, "limit_damping") == 0) return (void *) &limit_damping;          // an int
+  if (strcmp(str, "freeze_group_bit") == 0) return (void *) &freeze_group_bit;    // an int
   return nullptr;
 }

@@ -40,7 +40,11 @@ class PairGranHertzHistoryStribeck : public PairGranHertzHistory {
  protected:
   double vc;    // onset speed of the weakening, +infinity for none
 
-  GranularStribeck::HertzSettings contact_settings() const;
+  // the settings a contact uses (inline: a loop's copy of them then stays in registers)
+  GranularStribeck::HertzSettings contact_settings() const
+  {
+    return GranularStribeck::HertzSettings(kn, kt, gamman, gammat, xmu, vc, dt, limit_damping);
+  }
 
   // the loops' side of a touching pair i, j (del = x_i - x_j, rsq < radsum^2; compute(),
   // single() and the /omp variant): its geometry, masses, velocities and normal force
@@ -59,7 +63,7 @@ class PairGranHertzHistoryStribeck : public PairGranHertzHistory {
    inline: the loops of compute() and of the /omp variant call them per contact
 ------------------------------------------------------------------------- */
 
-inline void PairGranHertzHistoryStribeck::contact_setup(const GranularStribeck::HertzSettings &s,
+GS_INLINE void PairGranHertzHistoryStribeck::contact_setup(const GranularStribeck::HertzSettings &s,
                                                         int i, int j, double delx, double dely,
                                                         double delz, double rsq, double radsum,
                                                         GranularStribeck::Contact<double> &c) const
@@ -100,7 +104,7 @@ inline void PairGranHertzHistoryStribeck::contact_setup(const GranularStribeck::
                  radi * omega[i][2] + radj * omega[j][2]);
 }
 
-inline void PairGranHertzHistoryStribeck::contact_apply(
+GS_INLINE void PairGranHertzHistoryStribeck::contact_apply(
     const GranularStribeck::HertzSettings &s, int i, int j, int shearupdate, int newton_pair,
     int nlocal, double factor_lj, double *shear, GranularStribeck::Contact<double> &c,
     double **f, double **torque, double &fx, double &fy, double &fz) const

@@ -141,31 +141,29 @@ void PairGranHertzHistoryStribeckOpt::compute(int eflag, int vflag)
    divisions, independent of each other, and the effective mass
 ------------------------------------------------------------------------- */
 
-template <class T> void PairGranHertzHistoryStribeckOpt::geometry(int k)
+template <class T>
+GS_INLINE void PairGranHertzHistoryStribeckOpt::geometry(const Block &b, int k, int freeze_bit)
 {
-  const int *ci = cslot + 2*maxcontact, *cj = cslot + maxcontact;
-  const double *radius = atom->radius, *mass = atom->rmass;
-  const int *mask = atom->mask;
-  const T rsq = Mem<T>::seq(cbuf + k);
-  const T radi = Mem<T>::at(radius, ci + k, 1, 0);
-  const T radj = Mem<T>::at(radius, cj + k, 1, 0);
+  const T rsq = Mem<T>::seq(b.crsq + k);
+  const T radi = Mem<T>::at(b.radius, b.ci + k, 1, 0);
+  const T radj = Mem<T>::at(b.radius, b.cj + k, 1, 0);
   const T radsum = radi + radj;
   const T r = vsqrt(rsq);
-  Mem<T>::seqput(cbuf + maxcontact + k, radj);
-  Mem<T>::seqput(cbuf + 2*maxcontact + k, r);
-  Mem<T>::seqput(cbuf + 3*maxcontact + k, 1.0/r);
-  Mem<T>::seqput(cbuf + 4*maxcontact + k, 1.0/rsq);
-  Mem<T>::seqput(cbuf + 5*maxcontact + k, hertz_factor(radi, radj, radsum, r));
-  const T mi = Mem<T>::at(mass, ci + k, 1, 0);
-  const T mj = Mem<T>::at(mass, cj + k, 1, 0);
+  Mem<T>::seqput(b.cradj + k, radj);
+  Mem<T>::seqput(b.cr + k, r);
+  Mem<T>::seqput(b.crinv + k, 1.0/r);
+  Mem<T>::seqput(b.crsqinv + k, 1.0/rsq);
+  Mem<T>::seqput(b.cpoly + k, hertz_factor(radi, radj, radsum, r));
+  const T mi = Mem<T>::at(b.mass, b.ci + k, 1, 0);
+  const T mj = Mem<T>::at(b.mass, b.cj + k, 1, 0);
   T meff = effective_mass(mi, mj);
-  if (freeze_group_bit) {
+  if (freeze_bit) {
     for (int l = 0; l < Lanes<T>::n; l++) {
-      if (mask[ci[k+l]] & freeze_group_bit) Lanes<T>::set(meff, l, Lanes<T>::get(mj, l));
-      if (mask[cj[k+l]] & freeze_group_bit) Lanes<T>::set(meff, l, Lanes<T>::get(mi, l));
+      if (b.mask[b.ci[k+l]] & freeze_bit) Lanes<T>::set(meff, l, Lanes<T>::get(mj, l));
+      if (b.mask[b.cj[k+l]] & freeze_bit) Lanes<T>::set(meff, l, Lanes<T>::get(mi, l));
     }
   }
-  Mem<T>::seqput(cbuf + 6*maxcontact + k, meff);
+  Mem<T>::seqput(b.cmeff + k, meff);
 }
 
 /* ----------------------------------------------------------------------
@@ -175,28 +173,29 @@ template <class T> void PairGranHertzHistoryStribeckOpt::geometry(int k)
 ------------------------------------------------------------------------- */
 
 template <class T, int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
-void PairGranHertzHistoryStribeckOpt::contacts(const HertzSettings &s, int k, AtomI &a,
-                                               int shearupdate)
+GS_INLINE void PairGranHertzHistoryStribeckOpt::contacts(const HertzSettings &s, const Block &b,
+                                                         int k, const AtomI &a, SumI &sum,
+                                                         int shearupdate)
 {
-  const double *_noalias const x = atom->x[0];
-  const double *_noalias const v = atom->v[0];
-  const double *_noalias const omega = atom->omega[0];
-  double *_noalias const f = atom->f[0];
-  double *_noalias const torque = atom->torque[0];
-  const int nlocal = atom->nlocal;
-  const int *cjj = cslot, *cj = cslot + maxcontact;
+  const double *_noalias const x = b.x;
+  const double *_noalias const v = b.v;
+  const double *_noalias const omega = b.omega;
+  double *_noalias const f = b.f;
+  double *_noalias const torque = b.torque;
+  const int nlocal = b.nlocal;
+  const int *cjj = b.cjj, *cj = b.cj;
 
   Contact<T> c;
   c.delx = a.x - Mem<T>::at(x, cj + k, 3, 0);
   c.dely = a.y - Mem<T>::at(x, cj + k, 3, 1);
   c.delz = a.z - Mem<T>::at(x, cj + k, 3, 2);
-  const T radj = Mem<T>::seq(cbuf + maxcontact + k);
+  const T radj = Mem<T>::seq(b.cradj + k);
   c.radsum = a.radi + radj;
-  c.r = Mem<T>::seq(cbuf + 2*maxcontact + k);
-  c.rinv = Mem<T>::seq(cbuf + 3*maxcontact + k);
-  c.rsqinv = Mem<T>::seq(cbuf + 4*maxcontact + k);
-  c.polyhertz = Mem<T>::seq(cbuf + 5*maxcontact + k);
-  c.meff = Mem<T>::seq(cbuf + 6*maxcontact + k);
+  c.r = Mem<T>::seq(b.cr + k);
+  c.rinv = Mem<T>::seq(b.crinv + k);
+  c.rsqinv = Mem<T>::seq(b.crsqinv + k);
+  c.polyhertz = Mem<T>::seq(b.cpoly + k);
+  c.meff = Mem<T>::seq(b.cmeff + k);
 
   contact_normal(s, c, a.vx - Mem<T>::at(v, cj + k, 3, 0), a.vy - Mem<T>::at(v, cj + k, 3, 1),
                  a.vz - Mem<T>::at(v, cj + k, 3, 2),
@@ -220,14 +219,14 @@ void PairGranHertzHistoryStribeckOpt::contacts(const HertzSettings &s, int k, At
   const T ti1 = a.radi*tor1, ti2 = a.radi*tor2, ti3 = a.radi*tor3;
   const T tj1 = radj*tor1, tj2 = radj*tor2, tj3 = radj*tor3;
   for (int l = 0; l < Lanes<T>::n; l++) {
-    a.fx += Lanes<T>::get(fx, l);
-    a.fy += Lanes<T>::get(fy, l);
-    a.fz += Lanes<T>::get(fz, l);
+    sum.fx += Lanes<T>::get(fx, l);
+    sum.fy += Lanes<T>::get(fy, l);
+    sum.fz += Lanes<T>::get(fz, l);
   }
   for (int l = 0; l < Lanes<T>::n; l++) {
-    a.tx -= Lanes<T>::get(ti1, l);
-    a.ty -= Lanes<T>::get(ti2, l);
-    a.tz -= Lanes<T>::get(ti3, l);
+    sum.tx -= Lanes<T>::get(ti1, l);
+    sum.ty -= Lanes<T>::get(ti2, l);
+    sum.tz -= Lanes<T>::get(ti3, l);
   }
   for (int l = 0; l < Lanes<T>::n; l++) {
     const int j = cj[k+l];
@@ -266,6 +265,8 @@ void PairGranHertzHistoryStribeckOpt::eval()
   double *_noalias const f = atom->f[0];
   double *_noalias const torque = atom->torque[0];
   const double *_noalias const radius = atom->radius;
+  const int nlocal = atom->nlocal;
+  const int freeze_bit = freeze_group_bit;
   const int shearupdate = update->setupflag ? 0 : 1;
   const HertzSettings s = contact_settings();
 
@@ -292,6 +293,10 @@ void PairGranHertzHistoryStribeckOpt::eval()
     int *_noalias const cj = cslot + maxcontact;
     int *_noalias const ci = cslot + 2*maxcontact;
     double *_noalias const crsq = cbuf;
+    const Block b{cjj, cj, ci, crsq, cbuf + maxcontact, cbuf + 2*maxcontact,
+                  cbuf + 3*maxcontact, cbuf + 4*maxcontact, cbuf + 5*maxcontact,
+                  cbuf + 6*maxcontact, x, v, omega, f, torque, radius, atom->rmass,
+                  atom->mask, nlocal};
 
     // pass 1: which neighbours touch, kept (branch-free) in the contact arrays; a
     // neighbour that stopped touching loses its history (the others have touch == 0 and
@@ -338,9 +343,9 @@ void PairGranHertzHistoryStribeckOpt::eval()
 
     int k = 0;
 #if GS_CONTACT_LANES
-    for (; k + 1 < ncontact; k += 2) geometry<v2d>(k);
+    for (; k + 1 < ncontact; k += 2) geometry<v2d>(b, k, freeze_bit);
 #endif
-    for (; k < ncontact; k++) geometry<double>(k);
+    for (; k < ncontact; k++) geometry<double>(b, k, freeze_bit);
 
     // pass 3: the contacts of each atom I, force and torque on I summed in registers
 
@@ -351,21 +356,21 @@ void PairGranHertzHistoryStribeckOpt::eval()
       const double radi = radius[i];
       AtomI a{i, x[3*i+0], x[3*i+1], x[3*i+2], radi, v[3*i+0], v[3*i+1], v[3*i+2],
               radi*omega[3*i+0], radi*omega[3*i+1], radi*omega[3*i+2],
-              f[3*i+0], f[3*i+1], f[3*i+2], torque[3*i+0], torque[3*i+1], torque[3*i+2],
               firsttouch[i], firstshear[i]};
+      SumI sum{f[3*i+0], f[3*i+1], f[3*i+2], torque[3*i+0], torque[3*i+1], torque[3*i+2]};
       int k = kbegin;
 #if GS_CONTACT_LANES
       for (; k + 1 < kend; k += 2)
-        contacts<v2d, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(s, k, a, shearupdate);
+        contacts<v2d, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(s, b, k, a, sum, shearupdate);
 #endif
       for (; k < kend; k++)
-        contacts<double, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(s, k, a, shearupdate);
-      f[3*i+0] = a.fx;
-      f[3*i+1] = a.fy;
-      f[3*i+2] = a.fz;
-      torque[3*i+0] = a.tx;
-      torque[3*i+1] = a.ty;
-      torque[3*i+2] = a.tz;
+        contacts<double, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(s, b, k, a, sum, shearupdate);
+      f[3*i+0] = sum.fx;
+      f[3*i+1] = sum.fy;
+      f[3*i+2] = sum.fz;
+      torque[3*i+0] = sum.tx;
+      torque[3*i+1] = sum.ty;
+      torque[3*i+2] = sum.tz;
     }
   }
 }
