@@ -62,22 +62,33 @@ PairGranHertzHistoryStribeck::PairGranHertzHistoryStribeck(LAMMPS *lmp) :
 
 void PairGranHertzHistoryStribeck::compute(int eflag, int vflag)
 {
-  int i,j,ii,jj,inum,jnum;
-  double xtmp,ytmp,ztmp,delx,dely,delz,fx,fy,fz;
-  double radi,radj,radsum,rsq,factor_lj;
-  double evdwl;
-  int *ilist,*jlist,*numneigh,**firstneigh;
-  int *touch,**firsttouch;
-  double *shear,*allshear,**firstshear;
-
   ev_init(eflag,vflag);
-  evdwl = 0.0;
-  const HertzSettings s = contact_settings();
 
   int shearupdate = 1;
   if (update->setupflag) shearupdate = 0;
 
-  // update rigid body info for owned & ghost atoms if using FixRigid masses
+  update_rigid_masses();
+
+  // STRIBECK: stock's loop, in compute_loop() (header: the /omp variant runs it too)
+
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  compute_loop(0, list->inum, shearupdate, atom->f, atom->torque,
+               [&](int i, int j, double evdwl, double fx, double fy, double fz,
+                   double delx, double dely, double delz) {
+                 ev_tally_xyz(i,j,nlocal,newton_pair,evdwl,0.0,fx,fy,fz,delx,dely,delz);
+               });
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   update rigid body info for owned & ghost atoms if using FixRigid masses
+   (stock's compute(); the /omp variant calls it too)
+------------------------------------------------------------------------- */
+
+void PairGranHertzHistoryStribeck::update_rigid_masses()
+{
   // body[i] = which body atom I is in, -1 if none
   // mass_body = mass of each rigid body
 
@@ -91,87 +102,11 @@ void PairGranHertzHistoryStribeck::compute(int eflag, int vflag)
       memory->create(mass_rigid,nmax,"pair:mass_rigid");
     }
     int nlocal = atom->nlocal;
-    for (i = 0; i < nlocal; i++)
+    for (int i = 0; i < nlocal; i++)
       if (body[i] >= 0) mass_rigid[i] = mass_body[body[i]];
       else mass_rigid[i] = 0.0;
     GSCompat::forward_comm(comm, this);
   }
-
-  double **x = atom->x;
-  double **f = atom->f;
-  double **torque = atom->torque;
-  double *radius = atom->radius;
-  int nlocal = atom->nlocal;
-  int newton_pair = force->newton_pair;
-  double *special_lj = force->special_lj;
-
-  inum = list->inum;
-  ilist = list->ilist;
-  numneigh = list->numneigh;
-  firstneigh = list->firstneigh;
-  firsttouch = fix_history->firstflag;
-  firstshear = fix_history->firstvalue;
-
-  // loop over neighbors of my atoms
-
-  for (ii = 0; ii < inum; ii++) {
-    i = ilist[ii];
-    xtmp = x[i][0];
-    ytmp = x[i][1];
-    ztmp = x[i][2];
-    radi = radius[i];
-    touch = firsttouch[i];
-    allshear = firstshear[i];
-    jlist = firstneigh[i];
-    jnum = numneigh[i];
-
-    for (jj = 0; jj < jnum; jj++) {
-      j = jlist[jj];
-      factor_lj = special_lj[sbmask(j)];
-      j &= NEIGHMASK;
-
-      if (factor_lj == 0) continue;
-
-      delx = xtmp - x[j][0];
-      dely = ytmp - x[j][1];
-      delz = ztmp - x[j][2];
-      rsq = delx*delx + dely*dely + delz*delz;
-      radj = radius[j];
-      radsum = radi + radj;
-
-      if (rsq >= radsum*radsum) {
-
-        // unset non-touching neighbors
-
-        touch[jj] = 0;
-        shear = &allshear[3*jj];
-        shear[0] = 0.0;
-        shear[1] = 0.0;
-        shear[2] = 0.0;
-
-      } else {
-        // STRIBECK: the contact of hertz_stribeck_contact.h (stock's operations, the cap
-        // mu(vrel) |F_N|)
-
-        Contact<double> c;
-        contact_setup(s,i,j,delx,dely,delz,rsq,radsum,c);
-        touch[jj] = 1;
-        shear = &allshear[3*jj];
-        contact_apply(s,i,j,shearupdate,newton_pair,nlocal,factor_lj,shear,c,f,torque,
-                      fx,fy,fz);
-
-        // STRIBECK: elastic energy of the contact, Hertz normal + tangential spring
-
-        if (eflag_either)
-          evdwl = factor_lj * hertz_elastic_energy(kn,kt,c.polyhertz,radsum-c.r,shear);
-
-        if (evflag) ev_tally_xyz(i,j,nlocal,newton_pair,
-                                 evdwl,0.0,fx,fy,fz,delx,dely,delz);
-      }
-    }
-  }
-
-  if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ----------------------------------------------------------------------

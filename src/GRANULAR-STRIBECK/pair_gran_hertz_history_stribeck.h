@@ -17,6 +17,9 @@ PairStyle(gran/hertz/history/stribeck,PairGranHertzHistoryStribeck);
 #define LMP_PAIR_GRAN_HERTZ_HISTORY_STRIBECK_H
 
 #include "atom.h"
+#include "force.h"
+#include "neigh_list.h"
+#include "fix_neigh_history.h"
 #include "pair_gran_hertz_history.h"
 #include "hertz_stribeck_contact.h"
 
@@ -46,7 +49,16 @@ class PairGranHertzHistoryStribeck : public PairGranHertzHistory {
     return GranularStribeck::HertzSettings(kn, kt, gamman, gammat, xmu, vc, dt, limit_damping);
   }
 
-  // the loops' side of a touching pair i, j (del = x_i - x_j, rsq < radsum^2; compute(),
+  void update_rigid_masses();
+
+  // stock's compute() loop over the atoms ilist[iifrom..iito) of the neighbour list,
+  // forces and torques added to f and torque; tally(i, j, evdwl, fx, fy, fz, delx, dely,
+  // delz) for each contact when evflag (compute(): ev_tally_xyz; /omp: its thread's)
+  template <class Tally>
+  void compute_loop(int iifrom, int iito, int shearupdate, double **f, double **torque,
+                    const Tally &tally);
+
+  // a touching pair i, j (del = x_i - x_j, rsq < radsum^2; compute(),
   // single() and the /omp variant): its geometry, masses, velocities and normal force
   void contact_setup(const GranularStribeck::HertzSettings &, int i, int j, double delx,
                      double dely, double delz, double rsq, double radsum,
@@ -60,7 +72,100 @@ class PairGranHertzHistoryStribeck : public PairGranHertzHistory {
 };
 
 /* ----------------------------------------------------------------------
-   inline: the loops of compute() and of the /omp variant call them per contact
+   the loop of stock PairGranHertzHistory::compute() (LAMMPS 4Feb2025); STRIBECK: the
+   contact is that of hertz_stribeck_contact.h and its elastic energy is tallied
+------------------------------------------------------------------------- */
+
+template <class Tally>
+void PairGranHertzHistoryStribeck::compute_loop(int iifrom, int iito, int shearupdate,
+                                                double **f, double **torque, const Tally &tally)
+{
+  // clang-format off
+  int i,j,ii,jj,jnum;
+  double xtmp,ytmp,ztmp,delx,dely,delz,fx,fy,fz;
+  double radi,radj,radsum,rsq,factor_lj,evdwl;
+  int *ilist,*jlist,*numneigh,**firstneigh;
+  int *touch,**firsttouch;
+  double *shear,*allshear,**firstshear;
+
+  const GranularStribeck::HertzSettings s = contact_settings();
+  evdwl = 0.0;
+  double **x = atom->x;
+  double *radius = atom->radius;
+  int nlocal = atom->nlocal;
+  int newton_pair = force->newton_pair;
+  double *special_lj = force->special_lj;
+
+  ilist = list->ilist;
+  numneigh = list->numneigh;
+  firstneigh = list->firstneigh;
+  firsttouch = fix_history->firstflag;
+  firstshear = fix_history->firstvalue;
+
+  // loop over neighbors of my atoms
+
+  for (ii = iifrom; ii < iito; ii++) {
+    i = ilist[ii];
+    xtmp = x[i][0];
+    ytmp = x[i][1];
+    ztmp = x[i][2];
+    radi = radius[i];
+    touch = firsttouch[i];
+    allshear = firstshear[i];
+    jlist = firstneigh[i];
+    jnum = numneigh[i];
+
+    for (jj = 0; jj < jnum; jj++) {
+      j = jlist[jj];
+      factor_lj = special_lj[sbmask(j)];
+      j &= NEIGHMASK;
+
+      if (factor_lj == 0) continue;
+
+      delx = xtmp - x[j][0];
+      dely = ytmp - x[j][1];
+      delz = ztmp - x[j][2];
+      rsq = delx*delx + dely*dely + delz*delz;
+      radj = radius[j];
+      radsum = radi + radj;
+
+      if (rsq >= radsum*radsum) {
+
+        // unset non-touching neighbors
+
+        touch[jj] = 0;
+        shear = &allshear[3*jj];
+        shear[0] = 0.0;
+        shear[1] = 0.0;
+        shear[2] = 0.0;
+
+      } else {
+
+        // STRIBECK: the contact of hertz_stribeck_contact.h (stock's operations, the cap
+        // mu(vrel) |F_N|)
+
+        GranularStribeck::Contact<double> c;
+        contact_setup(s,i,j,delx,dely,delz,rsq,radsum,c);
+        touch[jj] = 1;
+        shear = &allshear[3*jj];
+        contact_apply(s,i,j,shearupdate,newton_pair,nlocal,factor_lj,shear,c,f,torque,
+                      fx,fy,fz);
+
+        // STRIBECK: elastic energy of the contact, Hertz normal + tangential spring
+
+        if (eflag_either)
+          evdwl = factor_lj *
+            GranularStribeck::hertz_elastic_energy(s.kn,s.kt,c.polyhertz,radsum-c.r,shear);
+
+        if (evflag) tally(i,j,evdwl,fx,fy,fz,delx,dely,delz);
+      }
+    }
+  }
+  // clang-format on
+}
+
+/* ----------------------------------------------------------------------
+   inline: the loop above and single() call them per contact
 ------------------------------------------------------------------------- */
 
 GS_INLINE void PairGranHertzHistoryStribeck::contact_setup(const GranularStribeck::HertzSettings &s,

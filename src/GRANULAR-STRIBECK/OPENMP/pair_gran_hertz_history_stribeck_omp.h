@@ -30,10 +30,6 @@ class PairGranHertzHistoryStribeckOMP : public PairGranHertzHistoryStribeck, pub
   PairGranHertzHistoryStribeckOMP(class LAMMPS *);
   void compute(int, int) override;
   double memory_usage() override;
-
- private:
-  template <int EVFLAG, int SHEARUPDATE, int NEWTON_PAIR>
-  void eval(int ifrom, int ito, ThrData *const thr);
 };
 
 }    // namespace LAMMPS_NS
