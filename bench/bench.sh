@@ -18,7 +18,16 @@
 # (about 3 min); full: about 13 min with REPEATS=5 (10 min more the first time).
 # PARTS="2 3": rerun only those parts, keeping the other results.  Background campaign runs (/campaign-runs/) are
 # paused during the timed runs, at most a few minutes at a time, and always resumed; run
-# as root, the timed runs get the highest priority (bench/boost.sh).
+# as root, the timed runs get the highest priority (bench/boost.sh).  PAUSE=no: neither
+# (on a machine shared with others' work; then say the load).
+# Part 1 has further columns where they are cheap:
+#   - where this LAMMPS has OPENMP (make test-cluster's build-cluster): stock
+#     gran/hertz/history/omp and gran/hertz/history/stribeck/omp on 2 threads, 1 rank
+#     (ch_omp2, omp2_inf, omp2_0.06), and the serial styles' 1-thread runs beside them;
+#   - NATIVE=BUILD2, a build folder configured with -D GRANULAR_STRIBECK_NATIVE=on against
+#     the same LAMMPS: stock's gran/hertz/history and the opt variant compiled with
+#     -march=native (ch_native: bench/native, starts from a fresh contact history;
+#     opt_native_inf, opt_native_0.06).
 set -euo pipefail
 build=$(cd "${1:-build}" && pwd)
 mode=${2:-full}
@@ -26,8 +35,12 @@ reps=${REPEATS:-3}
 parts=${PARTS:-1 2 3 4}    # a subset reruns those parts and keeps the other results
 has() { case " $parts " in *" $1 "*) return 0 ;; esac; return 1; }
 top=$(cd "$(dirname "$0")/.." && pwd)
-lmp=$build/_deps/lammps-build/lmp
+lmp=$("$(dirname "$0")/../scripts/lmp-path" "$build")
 plugin=$build/granularstribeckplugin.so
+native=${NATIVE:+$(cd "$NATIVE" && pwd)}
+has_omp=no
+if "$lmp" -h | sed -n '/^Installed packages:/,/^List of individual style options/p' \
+     | grep -qw OPENMP; then has_omp=yes; fi
 deck=$top/bench/in.bench
 work=$build/bench
 mkdir -p "$work/packings" "$work/runs"
@@ -35,24 +48,29 @@ cd "$work"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 PYTHON=/usr/bin/python3
 
-resume() { pkill -CONT -f /campaign-runs/ 2> /dev/null || true; }
-pause() { pkill -STOP -f /campaign-runs/ 2> /dev/null || true; }
+if [ "${PAUSE:-yes}" = no ]; then
+  resume() { :; }
+  pause() { :; }
+else
+  resume() { pkill -CONT -f /campaign-runs/ 2> /dev/null || true; }
+  pause() { pkill -STOP -f /campaign-runs/ 2> /dev/null || true; }
+fi
 trap resume EXIT
 trap 'resume; exit 1' INT TERM
 
-lmprun() {  # lmprun NP ARGS...
+lmprun() {  # lmprun NP ARGS...  (a -var plugin in ARGS comes first and wins)
   local np=$1
   shift
   if [ "$np" -gt 1 ]; then
-    $NICE mpirun -np "$np" --oversubscribe "$lmp" -nocite -screen none -var plugin "$plugin" "$@"
+    $NICE mpirun -np "$np" --oversubscribe "$lmp" -nocite -screen none "$@" -var plugin "$plugin"
   else
-    $NICE "$lmp" -nocite -screen none -var plugin "$plugin" "$@"
+    OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} $NICE "$lmp" -nocite -screen none "$@" -var plugin "$plugin"
   fi
 }
 # timed runs at the highest priority, in a scheduling group of their own (root only,
 # bench/boost.sh): on the shared machine they then get a whole core (CPU use ~99 %)
 NICE=""
-prio() { if [ "$(id -u)" = 0 ]; then NICE="setsid -w $top/bench/boost.sh"; fi; }
+prio() { if [ "$(id -u)" = 0 ] && [ "${PAUSE:-yes}" != no ]; then NICE="setsid -w $top/bench/boost.sh"; fi; }
 
 # ---- packings (examples/prepare) and pre-sheared states --------------------------------
 
@@ -84,6 +102,12 @@ state_of() {  # state_of NAME VARIANT
 
 args_of() {  # pair style arguments of a variant
   case $1 in
+    ch_omp2) echo "-var pair ch -sf omp -pk omp 2" ;;
+    omp2_inf) echo "-var pair sh -var vc inf -sf omp -pk omp 2" ;;
+    omp2_0.06) echo "-var pair sh -var vc 0.06 -sf omp -pk omp 2" ;;
+    ch_native) echo "-var pair ch_native -var native $native/stocknativeplugin.so" ;;
+    opt_native_inf) echo "-var plugin $native/granularstribeckplugin.so -var pair sh -var vc inf -sf opt" ;;
+    opt_native_0.06) echo "-var plugin $native/granularstribeckplugin.so -var pair sh -var vc 0.06 -sf opt" ;;
     ch) echo "-var pair ch" ;;
     granular) echo "-var pair granular" ;;
     sh_inf) echo "-var pair sh -var vc inf" ;;
@@ -127,6 +151,8 @@ touch "$RESULTS" "$work/twoone.txt"
 if [ "$parts" = "1 2 3 4" ]; then : > "$RESULTS"; : > "$work/twoone.txt"; fi
 if [ "$mode" = quick ]; then phis="0.64"; else phis="0.58 0.61 0.64"; fi
 variants="ch granular sh_inf sh_0.06 opt_inf opt_0.06"
+[ "$has_omp" = yes ] && variants="$variants ch_omp2 omp2_inf omp2_0.06"
+[ -n "$native" ] && variants="$variants ch_native opt_native_inf opt_native_0.06"
 
 # part 1: the paper scene at three phi, 1 rank
 : > cases1

@@ -7,10 +7,21 @@ import sys
 
 work = sys.argv[1]
 mode = sys.argv[2] if len(sys.argv) > 2 else "full"
-ORDER = ["ch", "granular", "sh_inf", "sh_0.06", "opt_inf", "opt_0.06"]
+ORDER = ["ch", "granular", "sh_inf", "sh_0.06", "opt_inf", "opt_0.06",
+         "ch_omp2", "omp2_inf", "omp2_0.06", "ch_native", "opt_native_inf", "opt_native_0.06"]
 NAMES = {"ch": "stock gran/hertz/history", "granular": "stock pair granular",
          "sh_inf": "stribeck, vc inf", "sh_0.06": "stribeck, vc 0.06",
-         "opt_inf": "stribeck/opt, vc inf", "opt_0.06": "stribeck/opt, vc 0.06"}
+         "opt_inf": "stribeck/opt, vc inf", "opt_0.06": "stribeck/opt, vc 0.06",
+         "ch_omp2": "stock gran/hertz/history/omp, 2 threads",
+         "omp2_inf": "stribeck/omp, 2 threads, vc inf",
+         "omp2_0.06": "stribeck/omp, 2 threads, vc 0.06",
+         "ch_native": "stock gran/hertz/history, -march=native",
+         "opt_native_inf": "stribeck/opt, -march=native, vc inf",
+         "opt_native_0.06": "stribeck/opt, -march=native, vc 0.06"}
+# the further columns of part 1, each against its own reference (same repeat round)
+PAIRS = [("ch_omp2", "ch"), ("omp2_inf", "sh_inf"), ("omp2_0.06", "sh_0.06"),
+         ("ch_native", "ch"), ("opt_native_inf", "opt_inf"), ("opt_native_0.06", "opt_0.06"),
+         ("opt_native_inf", "ch_native"), ("opt_native_0.06", "ch_native")]
 
 
 def clock_ghz():
@@ -95,6 +106,17 @@ for case in cases:
         qc = ratios(case, v, 1, cpu=True)
         print(f"| {case[5:]} | {NAMES[v]} | {med(t):.0f} | {spread(t)} | {med(q):.3f} |"
               f" {spread(q)} | {med(qc):.3f} | {med([r['pair'] for r in rs]):.1f} |")
+
+if any(pick(c, v, 1) for c in cases for v, _ in PAIRS):
+    print("\n## 1b. /omp on 2 threads and -march=native, against their references\n")
+    print("| phi | variant | reference | speed-up (wall) | min-max |")
+    print("|---|---|---|---:|---:|")
+    for case in cases:
+        for v, base in PAIRS:
+            q = ratios(case, v, 1, base=base)
+            if q:
+                print(f"| {case[5:]} | {NAMES[v]} | {NAMES[base]} | {med(q):.3f} |"
+                      f" {spread(q)} |")
 
 print("\n## LAMMPS timer breakdown, phi = 0.64, 1 rank (median % of the loop time)\n")
 print("| variant | Pair | Neigh | Comm | Modify | Output | neighbour pairs |"
