@@ -183,7 +183,10 @@ GS_INLINE void PairGranHertzHistoryStribeckOpt::contacts(const HertzSettings &s,
   double *_noalias const f = b.f;
   double *_noalias const torque = b.torque;
   const int nlocal = b.nlocal;
-  const int *cjj = b.cjj, *cj = b.cj;
+  const int *_noalias const cjj = b.cjj;
+  const int *_noalias const cj = b.cj;
+  int *_noalias const touch = a.touch;
+  double *_noalias const allshear = a.allshear;
 
   Contact<T> c;
   c.delx = a.x - Mem<T>::at(x, cj + k, 3, 0);
@@ -203,16 +206,16 @@ GS_INLINE void PairGranHertzHistoryStribeckOpt::contacts(const HertzSettings &s,
                  a.wy + radj*Mem<T>::at(omega, cj + k, 3, 1),
                  a.wz + radj*Mem<T>::at(omega, cj + k, 3, 2));
 
-  for (int l = 0; l < Lanes<T>::n; l++) a.touch[cjj[k+l]] = 1;
-  T s1 = Mem<T>::at(a.allshear, cjj + k, 3, 0);
-  T s2 = Mem<T>::at(a.allshear, cjj + k, 3, 1);
-  T s3 = Mem<T>::at(a.allshear, cjj + k, 3, 2);
+  for (int l = 0; l < Lanes<T>::n; l++) touch[cjj[k+l]] = 1;
+  T s1 = Mem<T>::at(allshear, cjj + k, 3, 0);
+  T s2 = Mem<T>::at(allshear, cjj + k, 3, 1);
+  T s3 = Mem<T>::at(allshear, cjj + k, 3, 2);
   const T shrsq = contact_history<TDAMP>(s, c, shearupdate, s1, s2, s3);
   contact_tangential<TDAMP, STRIBECK>(s, c, s1, s2, s3);
   contact_cap<TDAMP>(s, c, shrsq, s1, s2, s3);
-  Mem<T>::put(a.allshear, cjj + k, 3, 0, s1);
-  Mem<T>::put(a.allshear, cjj + k, 3, 1, s2);
-  Mem<T>::put(a.allshear, cjj + k, 3, 2, s3);
+  Mem<T>::put(allshear, cjj + k, 3, 0, s1);
+  Mem<T>::put(allshear, cjj + k, 3, 1, s2);
+  Mem<T>::put(allshear, cjj + k, 3, 2, s3);
 
   T fx, fy, fz, tor1, tor2, tor3;
   contact_force(c, fx, fy, fz, tor1, tor2, tor3);
