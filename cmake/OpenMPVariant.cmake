@@ -46,6 +46,7 @@ if(_gs_omp)
   list(APPEND GS_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/src/GRANULAR-STRIBECK/OPENMP/pair_gran_hertz_history_stribeck_omp.cpp)
   target_include_directories(lammps_headers INTERFACE ${LAMMPS_SOURCE_DIR}/OPENMP
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/GRANULAR-STRIBECK
     ${CMAKE_CURRENT_SOURCE_DIR}/src/GRANULAR-STRIBECK/OPENMP)
   target_compile_definitions(lammps_headers INTERFACE GRANULAR_STRIBECK_OPENMP)
   target_link_libraries(lammps_headers INTERFACE OpenMP::OpenMP_CXX)
