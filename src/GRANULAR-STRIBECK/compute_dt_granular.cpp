@@ -36,7 +36,6 @@
 #include "neighbor.h"
 #include "pair_gran_hertz_history.h"
 #include "pair_gran_hooke_history.h"
-#include "random_park.h"
 #include "update.h"
 
 #include <algorithm>
@@ -70,9 +69,6 @@ GSCompat::GranSettings settings_of(Pair *pair)
 
 constexpr double TANGENTIAL = 3.5;
 
-// seed of the start vector of the power iteration
-
-constexpr int SEED = 482913;
 
 // columns of the per-atom sums of the Gershgorin bound
 
@@ -392,19 +388,15 @@ double ComputeDtGranular::power(const std::vector<double> &w)
   const int newton = force->newton_pair;
   const int ncontact = ci.size();
 
-  // the start: uniform in [-0.5, 0.5) per component, from LAMMPS' RanPark seeded by the
-  // atom's ID (reset(seed, coord) hashes the seed with its "coordinates"), so the same on
-  // any number of ranks
+  // the start: a hash of the atom ID per component (the same on any number of ranks).
+  // Not LAMMPS' RanPark (issue 21 asked for it): another start changes the limit's last
+  // digits, hence the timestep of every in.shear run and the runs of the campaigns
 
-  RanPark random(lmp, SEED);
-  for (int i = 0; i < nlocal; i++) {
-    double id[3] = {(double) tag[i], 0.0, 0.0};
-    random.reset(SEED, id);
+  for (int i = 0; i < nlocal; i++)
     for (int d = 0; d < 3; d++) {
-      const double u = random.uniform() - 0.5;
-      uvec[i][d] = (mask[i] & freeze) ? 0.0 : u;
+      const double s = sin(12.9898 * tag[i] + 78.233 * (d + 1)) * 43758.5453;
+      uvec[i][d] = (mask[i] & freeze) ? 0.0 : s - floor(s) - 0.5;
     }
-  }
 
   double lambda = 0.0;
   for (int it = 0; it < niter; it++) {
