@@ -2,13 +2,15 @@
 # omp_stribeck.sh LMP PLUGIN EXAMPLES: gran/hertz/history/stribeck/omp against the serial
 # style, on a packing of examples/pair/in.stribeck-shear (152 atoms, compressed and relaxed
 # with stock CH) sheared for 300 steps at Vc 0.06 (the cap and the weakening both act):
-#   1. 1 thread (-sf omp -pk omp 1): the serial style's numbers digit for digit (the /omp
-#      loop adds force and torque contact by contact as compute() does);
+#   1. 1 thread (-sf omp -pk omp 1, the fixes without suffix): the serial style's numbers
+#      digit for digit (the /omp loop adds force and torque contact by contact as compute()
+#      does);
 #   2. 2 threads: the same to round-off (per-thread forces summed in another order):
 #      forces of the first step within 1e-12 of their scale, the 300 steps within 1e-6;
-#   3. history and restart across thread counts: a restart file written after 150 steps on
-#      2 threads, read on 1 thread and by the serial style and run 150 steps more: these two
-#      agree digit for digit, and both with the straight 2-thread run to round-off.
+#   3. history and restart across thread counts: a restart file written after 150 steps by
+#      the serial style, read by it and by /omp on 1 and 2 threads, and one written on 2
+#      threads read on 1 and 2, each run 150 steps more: serial and 1 thread agree digit for
+#      digit, the others with them to round-off (1e-6).
 # Exit 77 (skipped) when this LAMMPS has no OPENMP package.
 set -u
 lmp=$1 plugin=$2 examples=$3
@@ -30,20 +32,20 @@ OMP_NUM_THREADS=1 "$lmp" -nocite -screen none -log log.pack -in in.pack -var mod
 
 # nsteps shear steps from the packing (or from a restart file), then the forces
 cat > in.omp <<DECK
-variable        from index data
+variable        rd index 0        # 1: start from half.restart instead of the packing
 variable        nsteps index 300
-variable        write index none
+variable        wr index 0        # 1: write half.restart at the end
 units           cgs
 atom_style      sphere
 boundary        p p f
 comm_modify     vel yes
 atom_modify     map array
 plugin load     $plugin
-if "\${from} == data" then &
+if "\${rd} == 0" then &
   "read_data pack.data" &
   "pair_style gran/hertz/history/stribeck 1.5e7 1.5e7 1.5e5 0.0 1.0 0 vc 0.06" &
   "pair_coeff * *" &
-  else "read_restart \${from}"
+  else "read_restart half.restart"
 neighbor        0.2 bin
 neigh_modify    delay 0
 timestep        1.0e-5
@@ -53,9 +55,12 @@ group           up region rup
 group           top intersect walls up
 group           bottom subtract walls top
 group           grains type 1
+# the fixes without their /omp variants (fix nve/sphere/omp rounds differently): what is
+# compared is the pair style
+suffix          off
 fix             frz walls freeze
 fix             integ all nve/sphere
-if "\${from} == data" then &
+if "\${rd} == 0" then &
   "velocity top set 0.5 0 0 units box" &
   "velocity bottom set -0.5 0 0 units box"
 compute         rot grains erotate/sphere
@@ -64,7 +69,7 @@ thermo_style    custom step atoms ke c_rot pe press pxz pzz c_fmax[1] c_fmax[2]
 thermo_modify   norm no format float %20.15g
 thermo          30
 run             \${nsteps}
-if "\${write} != none" then "write_restart \${write}"
+if "\${wr} == 1" then "write_restart half.restart"
 write_dump      all custom forces.\${tag} id fx fy fz tqx tqy tqz modify sort id format float %20.15g
 DECK
 
@@ -103,23 +108,34 @@ echo "ok: 1 thread = serial digit for digit ($(wc -l < thermo.serial) thermo lin
 
 # 2. two threads: round-off
 run omp2 2
-grep -q "^set 2 OpenMP thread(s) per MPI task" log.omp2 || fail "omp2: not 2 threads"
+grep -Eq "^ *(set|using) 2 OpenMP thread\(s\) per MPI task" log.omp2 || fail "omp2: not 2 threads"
 head -1 thermo.serial > thermo.serial0
 head -1 thermo.omp2 > thermo.omp20
 compare serial0 omp20 1e-12 || fail "2 threads: first-step forces beyond round-off"
 compare serial omp2 1e-6 || fail "2 threads: 300 steps beyond round-off"
 if cmp -s thermo.serial thermo.omp2; then echo "note: 2 threads gave identical thermo"; fi
 
-# 3. history and restart across thread counts
-run omp2a 2 -var nsteps 150 -var write half.restart
-run omp2b_1 1 -var from half.restart -var nsteps 150
-run omp2b_0 0 -var from half.restart -var nsteps 150
-grep -q "restoring pair style gran/hertz/history/stribeck" log.omp2b_0 || fail "restart: style not restored"
-grep -q "pair gran/hertz/history/stribeck/omp, perpetual" log.omp2b_1 || fail "restart: /omp not run"
-cmp -s thermo.omp2b_1 thermo.omp2b_0 || fail "restart: 1 thread and serial differ after reading the file"
-cmp -s forces.omp2b_1 forces.omp2b_0 || fail "restart: forces of 1 thread and serial differ"
-tail -n +2 thermo.omp2b_0 > thermo.restarted
-awk '$1 > 150' thermo.omp2 > thermo.straight
-[ "$(wc -l < thermo.restarted)" -eq "$(wc -l < thermo.straight)" ] || fail "restart: line counts"
-compare straight restarted 1e-6 || fail "restart: continuation beyond round-off of the straight run"
+# 3. history and restart across thread counts.  A restart file names the style that wrote
+# it (under -sf omp: the /omp style).  (a) written by the serial style after 150 steps,
+# read by the serial style and by /omp on 1 and on 2 threads (-sf omp); (b) written on 2
+# threads, read on 1 and on 2 threads.  A plain restart does not continue a granular run
+# to round-off (read_restart recomputes the forces, which caps the histories: 1e-2 here;
+# fix restart/exact and restart_roundtrip.sh, run with -sf omp by ctest, cover that): the
+# runs that read a file are compared with each other
+run sera 0 -var nsteps 150 -var wr 1
+run sera_0 0 -var rd 1 -var nsteps 150
+run sera_1 1 -var rd 1 -var nsteps 150
+run sera_2 2 -var rd 1 -var nsteps 150
+grep -q "restoring pair style gran/hertz/history/stribeck/omp" log.sera_1 \
+  || fail "restart (a): the serial style's file not restored as /omp with -sf omp"
+cmp -s thermo.sera_0 thermo.sera_1 || fail "restart (a): 1 thread and serial differ after reading"
+cmp -s forces.sera_0 forces.sera_1 || fail "restart (a): forces of 1 thread and serial differ"
+compare sera_0 sera_2 1e-6 || fail "restart (a): 2 threads beyond round-off of serial"
+run omp2a 2 -var nsteps 150 -var wr 1
+run omp2b_1 1 -var rd 1 -var nsteps 150
+run omp2b_2 2 -var rd 1 -var nsteps 150
+grep -q "restoring pair style gran/hertz/history/stribeck/omp" log.omp2b_1 \
+  || fail "restart (b): style not restored"
+compare omp2b_1 omp2b_2 1e-6 || fail "restart (b): 1 and 2 threads beyond round-off"
+compare sera_0 omp2b_1 1e-6 || fail "restart (b): the 2-thread file's run beyond round-off of (a)"
 echo "ok: 2 threads = serial to round-off; restart files read across thread counts"
