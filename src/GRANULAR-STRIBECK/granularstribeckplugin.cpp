@@ -18,6 +18,9 @@
 #include "pair_gran_hertz_history_stribeck.h"
 #include "pair_gran_hertz_history_stribeck_opt.h"
 #include "pair_granular_stribeck.h"
+#ifdef GRANULAR_STRIBECK_OPENMP
+#include "pair_gran_hertz_history_stribeck_omp.h"
+#endif
 
 using namespace LAMMPS_NS;
 
@@ -53,6 +56,13 @@ static Pair *pair_granular_stribeck_creator(LAMMPS *lmp)
                   "GranularModel); this is LAMMPS {}",
                   GS_GRANULAR_MODEL_RELEASE, LAMMPS_VERSION);
   return nullptr;
+}
+#endif
+
+#ifdef GRANULAR_STRIBECK_OPENMP
+static Pair *pair_gran_hertz_history_stribeck_omp_creator(LAMMPS *lmp)
+{
+  return new PairGranHertzHistoryStribeckOMP(lmp);
 }
 #endif
 
@@ -122,6 +132,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 #endif
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_granular_stribeck_creator;
   (*register_plugin)(&plugin, lmp);
+#ifdef GRANULAR_STRIBECK_OPENMP
+  plugin.name = "gran/hertz/history/stribeck/omp";
+  plugin.info = "gran/hertz/history/stribeck on OpenMP threads (OPENMP package) v0.1";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_gran_hertz_history_stribeck_omp_creator;
+  (*register_plugin)(&plugin, lmp);
+#endif
 
   plugin.style = "compute";
   plugin.name = "contact/fluct";

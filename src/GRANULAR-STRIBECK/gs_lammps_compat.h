@@ -2,7 +2,7 @@
    GRANULAR-STRIBECK: what differs between the LAMMPS versions the plugin supports
    (tested: 29Sep2021 update 2, 4Feb2025, 4Jul2026), in one place.  The 2022 API (new
    neighbor requests, Comm::forward_comm/reverse_comm(Compute *), utils::missing_cmd_args,
-   Modify::get_compute_by_id, get_fix_by_id) is used from LAMMPS_VERSION_NUMBER 20220623 on; before it,
+   Modify::get_compute_by_id, Comm::forward_comm(Pair *)) is used from LAMMPS_VERSION_NUMBER 20220623 on; before it,
    the 29Sep2021 calls that do the same.
 ------------------------------------------------------------------------- */
 
@@ -15,6 +15,9 @@
 #include "fix.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "fix_neigh_history.h"
+#include "pair.h"
+#include "pair_gran_hooke_history.h"
 #include "utils.h"
 
 #if LAMMPS_VERSION_NUMBER >= 20220623
@@ -83,6 +86,16 @@ namespace GSCompat {
 #endif
   }
 
+  // the per-atom data of a pair style (the rigid-body masses of the granular styles)
+  inline void forward_comm(Comm *comm, Pair *pair)
+  {
+#if GS_LAMMPS_2022_API
+    comm->forward_comm(pair);
+#else
+    comm->forward_comm_pair(pair);
+#endif
+  }
+
   inline void reverse_comm(Comm *comm, Compute *compute)
   {
 #if GS_LAMMPS_2022_API
@@ -102,14 +115,51 @@ namespace GSCompat {
 #endif
   }
 
-  inline Fix *fix_by_id(Modify *modify, const std::string &id)
+  // LAMMPS_VERSION_NUMBER 20230328 dropped an argument of WriteRestart::multiproc_options:
+  // one file written by rank 0 (template: write_restart.h stays in the files that use it)
+  template <class W> inline void restart_options_single_file(W &writer)
   {
-#if GS_LAMMPS_2022_API
-    return modify->get_fix_by_id(id);
+#if LAMMPS_VERSION_NUMBER >= 20230328
+    writer.multiproc_options(0, 0, nullptr);
 #else
-    int ifix = modify->find_fix(id);
-    return ifix < 0 ? nullptr : modify->fix[ifix];
+    writer.multiproc_options(0, 0, 0, nullptr);
 #endif
+  }
+
+  /* --------------------------------------------------------------------
+     Protected members of stock classes that LAMMPS gives no accessor for, read in this one
+     place by a pointer to member named through a derived class (legal C++: a derived
+     class may name its base's protected members).  The plugin's own styles answer
+     extract() instead.
+  -------------------------------------------------------------------- */
+
+  // the settings of a gran/hooke, gran/hooke/history or gran/hertz/history pair style
+  // (kn, kt as the pair uses them: divided by nktv2p)
+  struct GranSettings {
+    double kn, kt, gamman, gammat, xmu;
+    int freeze_group_bit;
+  };
+
+  inline GranSettings stock_gran_settings(PairGranHookeHistory *pair)
+  {
+    struct Access : public PairGranHookeHistory {
+      static GranSettings of(PairGranHookeHistory *p)
+      {
+        return {p->*(&Access::kn),     p->*(&Access::kt),  p->*(&Access::gamman),
+                p->*(&Access::gammat), p->*(&Access::xmu), p->*(&Access::freeze_group_bit)};
+      }
+    };
+    return Access::of(pair);
+  }
+
+  // values per contact of a neighbour history fix (get_dnum() is not in every LAMMPS
+  // version this plugin supports)
+  inline int neigh_history_dnum(FixNeighHistory *fix)
+  {
+    struct Access : public FixNeighHistory {
+      static int of(FixNeighHistory *f) { return f->*(&Access::dnum); }
+    };
+    return Access::of(fix);
   }
 
 }    // namespace GSCompat
