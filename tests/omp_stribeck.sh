@@ -16,19 +16,9 @@ set -u
 lmp=$1 plugin=$2 examples=$3
 fail() { echo "FAIL: $*"; exit 1; }
 
-if ! "$lmp" -h | sed -n '/^Installed packages:/,/^List of individual style options/p' \
-     | grep -qw OPENMP; then
-  echo "SKIP: this LAMMPS has no OPENMP package (make test-cluster builds one that has)"
-  exit 77
-fi
-
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-
-{ echo "include $examples/pair/in.stribeck-shear"; echo "write_data pack.data"; } > in.pack
-OMP_NUM_THREADS=1 "$lmp" -nocite -screen none -log log.pack -in in.pack -var model ch \
-  -var nshear 0 -var nrelax 500 -var plugin "$plugin" || fail "packing: status $?"
+# the OPENMP check, the work folder and pack.data
+# shellcheck source=omp_packing.sh
+. "$(dirname "$0")/omp_packing.sh"
 
 # nsteps shear steps from the packing (or from a restart file), then the forces
 cat > in.omp <<DECK

@@ -86,6 +86,19 @@ fill_when() {
   ( for i in $(seq 1200); do [ -f "$1" ] && break; sleep 0.05; done; fill "$2"; true ) &
   filler=$!
 }
+# kill_at_restart CAMPAIGN WORK LOG: run the campaign, SIGKILL runner and lmp as soon as the
+# SH run's first restart file is there (the run has most of its strain ahead: a run takes
+# 3 s on a fast machine, a fixed wait let it end before the kill); no row may be written
+kill_at_restart() {
+  setsid bash -c "$(declare -f camp); top=$top build=$build; camp $1 $2 1" > "$3" 2>&1 &
+  local pid=$! i
+  for i in $(seq 3000); do [ -f "$2/$sh.restart" ] && break; sleep 0.02; done
+  [ -f "$2/$sh.restart" ] || { kill -9 -- -"$pid"; fail "no restart file of $sh after 60 s: $(tail -2 "$3")"; }
+  kill -9 -- -"$pid" 2>/dev/null; wait "$pid" 2>/dev/null; sleep 0.5
+  # (pgrep without the sanitizer build's LD_PRELOAD: it hangs in a futex with ASan preloaded)
+  env -u LD_PRELOAD pgrep -f "$2" > /dev/null && fail "processes of the killed campaign survived"
+  [ -s "$1/runs.tsv" ] && fail "the kill came after a row was written"
+}
 mounted=()
 cleanup() { for m in "${mounted[@]}"; do umount "$m" 2>/dev/null; done; }
 trap cleanup EXIT
@@ -105,16 +118,7 @@ case "$case" in
     echo "ok: straight campaign of 2 runs; its restart files removed once the rows were in" ;;
   kill)
     d=$(mktemp -d "$base/kill.XXXXXX"); mkdef "$d/faults"; w=$base/work/$(basename "$d")
-    setsid bash -c "$(declare -f camp); top=$top build=$build; camp $d/faults $w 1" > "$d/killed.log" 2>&1 &
-    pid=$!
-    # kill at once when the first restart file is there: the run has most of its strain
-    # ahead (a run takes 3 s on a fast machine; a fixed wait let it end before the kill)
-    for i in $(seq 3000); do [ -f "$w/$sh.restart" ] && break; sleep 0.02; done
-    [ -f "$w/$sh.restart" ] || { kill -9 -- -"$pid"; fail "no restart file of $sh after 60 s: $(tail -2 "$d/killed.log")"; }
-    kill -9 -- -"$pid" 2>/dev/null; wait "$pid" 2>/dev/null; sleep 0.5
-    # (pgrep without the sanitizer build's LD_PRELOAD: it hangs in a futex with ASan preloaded)
-    env -u LD_PRELOAD pgrep -f "$w" > /dev/null && fail "processes of the killed campaign survived"
-    [ -s "$d/faults/runs.tsv" ] && fail "the kill came after a row was written"
+    kill_at_restart "$d/faults" "$w" "$d/killed.log"
     killed_at=$(grep -vc '^#' "$w/$sh.series")
     total=$(grep -vc '^#' "$base/work/straight/$sh.series")
     [ "$killed_at" -lt "$total" ] || fail "$sh had all its $total samples when it was killed (the kill came too late)"
@@ -134,13 +138,7 @@ case "$case" in
     echo "ok: the row of $ch (run after the resume, from the start) is the straight one's" ;;
   clone)
     d=$(mktemp -d "$base/clone.XXXXXX"); mkdef "$d/a/faults"; w=$base/work/$(basename "$d")
-    setsid bash -c "$(declare -f camp); top=$top build=$build; camp $d/a/faults $w 1" > "$d/killed.log" 2>&1 &
-    pid=$!
-    for i in $(seq 3000); do [ -f "$w/$sh.restart" ] && break; sleep 0.02; done
-    [ -f "$w/$sh.restart" ] || { kill -9 -- -"$pid"; fail "no restart file of $sh after 60 s: $(tail -2 "$d/killed.log")"; }
-    kill -9 -- -"$pid" 2>/dev/null; wait "$pid" 2>/dev/null; sleep 0.5
-    env -u LD_PRELOAD pgrep -f "$w" > /dev/null && fail "processes of the killed campaign survived"
-    [ -s "$d/a/faults/runs.tsv" ] && fail "the kill came after a row was written"
+    kill_at_restart "$d/a/faults" "$w" "$d/killed.log"
     out=$("$top/study/scripts/campaign" checkpoint "$d/a/faults/campaign.def" --build "$build" --work "$w" 2>&1) \
       || fail "checkpoint: $out"
     [ -f "$d/a/faults/resume/$sh.tar.xz" ] || fail "no checkpoint $d/a/faults/resume/$sh.tar.xz: $out"

@@ -12,50 +12,12 @@ top=$(cd "$here/../.." && pwd)
 skip() { echo "SKIP: $*"; exit 77; }
 fail() { echo "FAIL: $*"; for f in "$dir"/*.log; do echo "== $f"; tail -5 "$f"; done; exit 1; }
 
-for c in munged slurmctld slurmd sbatch squeue sinfo; do
-  command -v $c >/dev/null || skip "$c not found (scripts/install-deps.sh installs munge slurmctld slurmd slurm-client)"
-done
-[ "$(id -u)" -eq 0 ] || skip "this single-node Slurm runs its daemons as root; run the tests as root"
-# the sanitizer build preloads the ASan runtime into every process of a test: munged does
-# not start under it (and procps' pgrep hangs); the Slurm path is tested in the plain builds
-case "${LD_PRELOAD:-}" in
-  *libasan*) skip "the sanitizer build preloads libasan into every process; munged does not start under it (tested in the plain builds)" ;;
-esac
-
+# the single-node Slurm (skips with the reason where it cannot start; stopped on exit)
+# shellcheck source=slurm/single-node.sh
+. "$here/slurm/single-node.sh"
 dir=$(mktemp -d /tmp/gs-slurm.XXXXXX)
 chmod 700 "$dir"
-stop() {
-  for p in slurmd slurmctld munged; do
-    [ -f "$dir/$p.pid" ] && kill "$(cat "$dir/$p.pid")" 2>/dev/null
-  done
-  sleep 1
-  rm -rf "$dir"
-}
-trap stop EXIT
-
-# munge with a key of its own
-dd if=/dev/urandom of="$dir/munge.key" bs=1024 count=1 status=none
-chmod 400 "$dir/munge.key"
-munged --socket="$dir/munge.socket" --key-file="$dir/munge.key" --pid-file="$dir/munged.pid" \
-  --log-file="$dir/munged.log" --seed-file="$dir/munged.seed" --force \
-  || skip "munged did not start: $(tail -2 "$dir/munged.log" 2>/dev/null)"
-
-host=$(hostname -s)
-port=$((20000 + RANDOM % 20000))
-mkdir -p "$dir/ctld" "$dir/d"
-sed -e "s|@DIR@|$dir|g" -e "s|@HOST@|$host|g" -e "s|@USER@|$(id -un)|g" \
-    -e "s|@PORT@|$port|g" -e "s|@PORT1@|$((port + 1))|g" -e "s|@CPUS@|$(nproc)|g" \
-    "$here/slurm/slurm.conf.in" > "$dir/slurm.conf"
-export SLURM_CONF=$dir/slurm.conf
-slurmctld -f "$SLURM_CONF" || skip "slurmctld did not start: $(tail -3 "$dir/slurmctld.log" 2>/dev/null)"
-slurmd -f "$SLURM_CONF" || skip "slurmd did not start: $(tail -3 "$dir/slurmd.log" 2>/dev/null)"
-for i in $(seq 60); do
-  state=$(sinfo -h -o %T 2>/dev/null | head -1)
-  [ "$state" = idle ] && break
-  sleep 1
-done
-[ "$state" = idle ] || skip "the Slurm node did not become idle within 60 s (state '$state')"
-echo "ok: single-node Slurm up ($host, port $port)"
+slurm_up "$dir"
 
 # the same tiny campaign, locally and as an array job
 for c in local slurm; do mkdir -p "$dir/$c/tiny"; cp "$here/campaign/tiny.def" "$dir/$c/tiny/campaign.def"; done
