@@ -129,6 +129,7 @@ class Study:
     phic: list
     series: dict           # run name -> stribeck_analysis.readers.Run
     campaigns: list
+    designed: dict = None  # (model, value) -> {centre phi: set of U} of the definitions (R1.0.1)
 
     @property
     def N(self):
@@ -216,7 +217,43 @@ def load(top, scene="quick", phic_path=None):
                                    f"szz {q['quaking']} ({q['events']})", int(q["events"]))
             rows.append(p)
     phic = read_tsv(phic_path or os.path.join(top, "study", "tables", "phic.tsv"))
-    return Study(scene, rows, phic, series, camps)
+    return Study(scene, rows, phic, series, camps, designed_grids(cdir, scene))
+
+
+def designed_grids(cdir, scene):
+    """R1.0.1: the (centre phi, U) each material's campaign definitions design, default
+    contact, frictionless packings of ``scene``: ``{(model, value): {phi: set of U}}`` from
+    every ``campaign.yaml`` (study/workflow/campaign.py); empty where none can be read."""
+    import sys
+    wdir = os.path.join(os.path.dirname(cdir), "workflow")
+    try:
+        sys.path.insert(0, wdir)
+        import campaign as C   # noqa: E402 (the workflow's definition reader)
+    except Exception:
+        return {}
+    finally:
+        if sys.path and sys.path[0] == wdir:
+            sys.path.pop(0)
+    out = {}
+    for name in sorted(os.listdir(cdir)):
+        yml = os.path.join(cdir, name, "campaign.yaml")
+        if not os.path.isfile(yml):
+            continue
+        try:
+            camp = C.load(yml)
+        except Exception:
+            continue
+        if camp["scene"] != scene or camp["prep"] != "frictionless":
+            continue
+        mats = camp["definition"]["materials"]
+        for r in camp["runs"]:
+            m = mats[r["material"]]
+            if float(m.get("Kn", KN_DEFAULT)) != KN_DEFAULT or \
+                    float(m.get("gamman", GAMMAN_DEFAULT)) != GAMMAN_DEFAULT:
+                continue
+            key = ("CH", float(m["mu0"])) if m["model"] == "ch" else ("SH", float(m["Vc"]))
+            out.setdefault(key, {}).setdefault(round(float(r["phi"]), 4), set()).add(float(r["U"]))
+    return out
 
 
 def seed_points(rows, convention):

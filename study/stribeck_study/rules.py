@@ -488,9 +488,20 @@ def design(S, p, conv):
         return None
 
     speeds = set().union(*grid.values())
+    # R1.0.1: the grid is the definitions' (what was designed before the runs), where they
+    # can be read; the rows' otherwise (R1.0 as the engine first read it)
+    dgrid = None
+    for (model, value), g in (getattr(S, "designed", None) or {}).items():
+        if model == "CH" and math.isclose(value, p.mu0, rel_tol=1e-6):
+            dgrid = {k: {u for u in us if u in SPEEDS} for k, us in g.items()}
+    if dgrid:
+        dspeeds = set().union(*dgrid.values())
+        avail = {k for k in dgrid if dgrid[k] == dspeeds and k in phis}
+    else:
+        avail = {k for k in grid if grid[k] == speeds}
 
     def pick(target, side):
-        cand = [k for k in grid if grid[k] == speeds and
+        cand = [k for k in avail if
                 (phis[k] < pc if side == "A" else phis[k] > pc)]
         if not cand:
             return None
