@@ -38,16 +38,20 @@ if [ ! -f packings/paper0.64_granular.restart ]; then
 fi
 
 out=$work/granular_stribeck.txt
+# variant_args V: the deck's -var arguments of variant V, in the array a
+variant_args() {
+  case $1 in
+    granular) a=(-var pair granular) ;;
+    gs_inf) a=(-var pair granular_stribeck -var vc inf) ;;
+    gs_1e30) a=(-var pair granular_stribeck -var vc 1e30) ;;
+    gs_0.06) a=(-var pair granular_stribeck -var vc 0.06) ;;
+  esac
+}
 : > "$out.runs"
 load0=$(cut -d' ' -f1-3 /proc/loadavg)
 for r in $(seq "$reps"); do
   for v in granular gs_inf gs_1e30 gs_0.06; do
-    case $v in
-      granular) a=(-var pair granular) ;;
-      gs_inf) a=(-var pair granular_stribeck -var vc inf) ;;
-      gs_1e30) a=(-var pair granular_stribeck -var vc 1e30) ;;
-      gs_0.06) a=(-var pair granular_stribeck -var vc 0.06) ;;
-    esac
+    variant_args "$v"
     log=runs/log.gs.$v.$r
     # CPU time (user + sys) of the run as well as its wall time: on a loaded machine the
     # wall time mostly measures the share of a core the run got
@@ -65,12 +69,7 @@ load1=$(cut -d' ' -f1-3 /proc/loadavg)
 : > "$out.ir"
 if command -v valgrind > /dev/null && [ "${CALLGRIND:-yes}" = yes ]; then
   for v in granular gs_inf gs_1e30 gs_0.06; do
-    case $v in
-      granular) a=(-var pair granular) ;;
-      gs_inf) a=(-var pair granular_stribeck -var vc inf) ;;
-      gs_1e30) a=(-var pair granular_stribeck -var vc 1e30) ;;
-      gs_0.06) a=(-var pair granular_stribeck -var vc 0.06) ;;
-    esac
+    variant_args "$v"
     valgrind --tool=callgrind --callgrind-out-file="runs/cg.gs.$v" "$lmp" -nocite -screen none \
       -log none -var plugin "$plugin" -in "$deck" -var from restart \
       -var file packings/paper0.64_granular.restart -var nsteps 200 -var nevery 100 \
