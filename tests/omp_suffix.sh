@@ -17,58 +17,22 @@ set -u
 lmp=$1 plugin=$2 examples=$3
 fail() { echo "FAIL: $*"; exit 1; }
 
-# the OPENMP check, the work folder and pack.data
-# shellcheck source=omp_packing.sh
-. "$(dirname "$0")/omp_packing.sh"
+# the OPENMP check, the work folder, pack.data, run and compare
+# shellcheck source=omp_common.sh
+. "$(dirname "$0")/omp_common.sh"
 
-# 300 shear steps of the packing, then the fixes LAMMPS actually created
-cat > in.omp <<DECK
-units           cgs
-atom_style      sphere
-boundary        p p f
-comm_modify     vel yes
-atom_modify     map array
-read_data       pack.data
-if "\${model} == sh" then "plugin load $plugin" &
-  "pair_style gran/hertz/history/stribeck 1.5e7 1.5e7 1.5e5 0.0 1.0 0 vc 0.06" &
-  else "pair_style gran/hertz/history 1.5e7 1.5e7 1.5e5 0.0 1.0 0"
-pair_coeff      * *
-neighbor        0.2 bin
-neigh_modify    delay 0
-timestep        1.0e-5
-region          rup block INF INF INF INF 3.5 INF units box
-group           walls type 2
-group           up region rup
-group           top intersect walls up
-group           bottom subtract walls top
-group           grains type 1
-fix             frz walls freeze
-fix             integ all nve/sphere
-velocity        top set 0.5 0 0 units box
-velocity        bottom set -0.5 0 0 units box
-compute         rot grains erotate/sphere
-thermo_style    custom step atoms ke c_rot press pxz pzz
-thermo_modify   norm no format float %20.15g
-thermo          20
-run             300
-info            fixes out log
-DECK
-
-run() {    # run NAME MODEL [LMP ARGS...]
-  local name=$1 model=$2; shift 2
-  OMP_NUM_THREADS=1 "$lmp" -nocite -screen none -in in.omp -log "log.$name" -var model "$model" "$@" \
-    || fail "lmp $name: status $? ($(grep -m1 ERROR "log.$name"))"
-  awk '/^ *Step /{on=1} /^Loop time/{on=0} on && $1 ~ /^[0-9]+$/' "log.$name" > "thermo.$name"
-  [ "$(wc -l < "thermo.$name")" -eq 16 ] || fail "$name: not 16 thermo lines"
-}
-run ch       ch
-run ch_omp   ch -sf omp -pk omp 2
-run sh       sh
-run sh_omp   sh -sf omp -pk omp 2
+# 300 shear steps of tests/omp/in.omp-shear, thermo every 20 steps: 16 lines
+run ch 0 -var model ch
+run ch_omp 2 -var model ch
+run sh 0 -var model sh
+run sh_omp 2 -var model sh
+for v in ch ch_omp sh sh_omp; do
+  [ "$(wc -l < "thermo.$v")" -eq 16 ] || fail "$v: not 16 thermo lines"
+done
 
 # which styles ran
 for v in ch_omp sh_omp; do
-  grep -q "^set 2 OpenMP thread(s) per MPI task" log.$v || fail "$v: not 2 threads"
+  grep -Eq "^ *(set|using) 2 OpenMP thread\(s\) per MPI task" log.$v || fail "$v: not 2 threads"
   grep -q "style = nve/sphere/omp," log.$v || fail "$v: fix nve/sphere/omp did not run"
 done
 grep -q "^Last active /omp style is pair_style gran/hertz/history/omp" log.ch_omp \
@@ -81,24 +45,11 @@ grep -q "pair gran/hertz/history/stribeck/omp, perpetual" log.sh_omp \
 grep -q "^Last active /omp style is pair_style gran/hertz/history/stribeck/omp" log.sh_omp \
   || fail "sh_omp: LAMMPS does not report gran/hertz/history/stribeck/omp as the active /omp style"
 
-# with and without the suffix: equal to round-off over the 300 steps.  Each column's
-# difference is taken relative to the largest |value| of that column in the run (pxz
-# crosses zero); measured (14 Dec 2026): CH /omp 3e-15; SH identical for 180 steps, then
-# 1e-9 relative from step 200 on (6e-8 on pxz): tolerance 1e-6
-compare() {    # compare A B
-  paste "thermo.$1" "thermo.$2" | awk -v what="$1 vs $2" -v tol=1e-6 '
-    { n = NF / 2; nl++
-      for (k = 3; k <= n; k++) { a[nl, k] = $k; b[nl, k] = $(k + n)
-        s = ($k < 0 ? -$k : $k); if (s > m[k]) m[k] = s } }
-    END { for (l = 1; l <= nl; l++) for (k = 3; k <= n; k++) {
-            d = a[l, k] - b[l, k]; if (d < 0) d = -d; r = d / (m[k] > 0 ? m[k] : 1)
-            if (r > worst) worst = r
-            if (r > tol) { print what ": line " l " column " k ": " a[l, k] " vs " b[l, k]; bad = 1 } }
-          printf "%s: largest difference %.3g (relative to the column scale) over 300 steps\n", what, worst
-          exit bad }'
-}
-compare ch ch_omp || fail "CH: gran/hertz/history/omp differs from the plain style beyond round-off"
-compare sh sh_omp || fail "SH: -sf omp changed the numbers beyond round-off"
+# with and without the suffix: equal to round-off over the 300 steps.  Measured (14 Dec
+# 2026): CH /omp 3e-15; SH identical for 180 steps, then 1e-9 relative from step 200 on (6e-8
+# on pxz): tolerance 1e-6
+compare ch ch_omp 1e-6 || fail "CH: gran/hertz/history/omp differs from the plain style beyond round-off"
+compare sh sh_omp 1e-6 || fail "SH: -sf omp changed the numbers beyond round-off"
 # SH at Vc 0.06 is not CH: the comparisons could fail
 if cmp -s thermo.ch thermo.sh; then fail "SH at Vc 0.06 gives CH's numbers"; fi
 echo "ok: CH ran gran/hertz/history/omp and SH gran/hertz/history/stribeck/omp on 2" \
