@@ -117,25 +117,35 @@ void PairGranHertzHistoryStribeckOpt::compute(int eflag, int vflag)
 
   if (list->inum == 0) return;
 
+  eval_range(0, list->inum, atom->f, atom->torque, *contact_buffer, nullptr);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranHertzHistoryStribeckOpt::eval_range(int iifrom, int iito, double **f,
+                                                 double **torque, Contacts &cb, void *thr)
+{
   const int tdamp = (gammat != 0.0);
   const int stribeck = !(std::isinf(vc) && vc > 0.0);
+#define GS_EVAL(NP, EV, TD, ST) eval<NP, EV, TD, ST>(iifrom, iito, f, torque, cb, thr)
   if (force->newton_pair) {
     if (evflag) {
-      if (tdamp) stribeck ? eval<1,1,1,1>() : eval<1,1,1,0>();
-      else stribeck ? eval<1,1,0,1>() : eval<1,1,0,0>();
+      if (tdamp) stribeck ? GS_EVAL(1,1,1,1) : GS_EVAL(1,1,1,0);
+      else stribeck ? GS_EVAL(1,1,0,1) : GS_EVAL(1,1,0,0);
     } else {
-      if (tdamp) stribeck ? eval<1,0,1,1>() : eval<1,0,1,0>();
-      else stribeck ? eval<1,0,0,1>() : eval<1,0,0,0>();
+      if (tdamp) stribeck ? GS_EVAL(1,0,1,1) : GS_EVAL(1,0,1,0);
+      else stribeck ? GS_EVAL(1,0,0,1) : GS_EVAL(1,0,0,0);
     }
   } else {
     if (evflag) {
-      if (tdamp) stribeck ? eval<0,1,1,1>() : eval<0,1,1,0>();
-      else stribeck ? eval<0,1,0,1>() : eval<0,1,0,0>();
+      if (tdamp) stribeck ? GS_EVAL(0,1,1,1) : GS_EVAL(0,1,1,0);
+      else stribeck ? GS_EVAL(0,1,0,1) : GS_EVAL(0,1,0,0);
     } else {
-      if (tdamp) stribeck ? eval<0,0,1,1>() : eval<0,0,1,0>();
-      else stribeck ? eval<0,0,0,1>() : eval<0,0,0,0>();
+      if (tdamp) stribeck ? GS_EVAL(0,0,1,1) : GS_EVAL(0,0,1,0);
+      else stribeck ? GS_EVAL(0,0,0,1) : GS_EVAL(0,0,0,0);
     }
   }
+#undef GS_EVAL
 }
 
 /* ----------------------------------------------------------------------
@@ -147,7 +157,7 @@ void PairGranHertzHistoryStribeckOpt::compute(int eflag, int vflag)
 template <class T, int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
 GS_INLINE void PairGranHertzHistoryStribeckOpt::contacts(const HertzSettings &s, const Block &b,
                                                          const Contacts &cb, int k,
-                                                         int shearupdate)
+                                                         int shearupdate, void *thr)
 {
   const double *_noalias const v = b.v;
   const double *_noalias const omega = b.omega;
@@ -239,9 +249,9 @@ GS_INLINE void PairGranHertzHistoryStribeckOpt::contacts(const HertzSettings &s,
         evdwl = hertz_elastic_energy(s.kn, s.kt, Lanes<T>::get(c.polyhertz, l),
                                      Lanes<T>::get(c.radsum, l) - Lanes<T>::get(c.r, l), sh);
       }
-      ev_tally_xyz(ci[k+l], cj[k+l], nlocal, NEWTON_PAIR, evdwl, 0.0, Lanes<T>::get(fx, l),
-                   Lanes<T>::get(fy, l), Lanes<T>::get(fz, l), Lanes<T>::get(c.delx, l),
-                   Lanes<T>::get(c.dely, l), Lanes<T>::get(c.delz, l));
+      tally_contact(ci[k+l], cj[k+l], nlocal, NEWTON_PAIR, evdwl, Lanes<T>::get(fx, l),
+                    Lanes<T>::get(fy, l), Lanes<T>::get(fz, l), Lanes<T>::get(c.delx, l),
+                    Lanes<T>::get(c.dely, l), Lanes<T>::get(c.delz, l), thr);
     }
   }
 }
@@ -249,7 +259,8 @@ GS_INLINE void PairGranHertzHistoryStribeckOpt::contacts(const HertzSettings &s,
 /* ---------------------------------------------------------------------- */
 
 template <int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
-void PairGranHertzHistoryStribeckOpt::eval()
+void PairGranHertzHistoryStribeckOpt::eval(int iifrom, int iito, double **f, double **torque,
+                                           Contacts &cb, void *thr)
 {
   const double *_noalias const x = atom->x[0];
   const double *_noalias const radius = atom->radius;
@@ -257,7 +268,6 @@ void PairGranHertzHistoryStribeckOpt::eval()
   const int shearupdate = update->setupflag ? 0 : 1;
   const HertzSettings s = contact_settings();
 
-  const int inum = list->inum;
   const int *_noalias const ilist = list->ilist;
   const int *_noalias const numneigh = list->numneigh;
   int **const firstneigh = list->firstneigh;
@@ -268,9 +278,8 @@ void PairGranHertzHistoryStribeckOpt::eval()
   // pass 2 computes them, two at a time (independent of each other, whatever atoms I they
   // belong to); an atom with more neighbours than CAP goes through the exact loop
 
-  const Block b{atom->v[0], atom->omega[0], atom->f[0], atom->torque[0], radius, atom->rmass,
+  const Block b{atom->v[0], atom->omega[0], f[0], torque[0], radius, atom->rmass,
                 atom->mask, atom->nlocal, freeze_bit};
-  Contacts &cb = *contact_buffer;
   int *_noalias const cj = cb.cj;
   int *_noalias const ci = cb.ci;
   double **_noalias const csh = cb.csh;
@@ -279,16 +288,16 @@ void PairGranHertzHistoryStribeckOpt::eval()
   double *_noalias const cdy = cb.dy;
   double *_noalias const cdz = cb.dz;
 
-  int ii1 = 0;
-  for (int ii0 = 0; ii0 < inum; ii0 = ii1) {
+  int ii1 = iifrom;
+  for (int ii0 = iifrom; ii0 < iito; ii0 = ii1) {
     int need = 0;
-    while (ii1 < inum && need + numneigh[ilist[ii1]] <= CAP) need += numneigh[ilist[ii1++]];
+    while (ii1 < iito && need + numneigh[ilist[ii1]] <= CAP) need += numneigh[ilist[ii1++]];
     if (ii1 == ii0) {
       const int nlocal = atom->nlocal;
-      compute_loop(ii0, ++ii1, shearupdate, atom->f, atom->torque,
+      compute_loop(ii0, ++ii1, shearupdate, f, torque,
                    [&](int i, int j, double evdwl, double fx, double fy, double fz,
                        double delx, double dely, double delz) {
-                     ev_tally_xyz(i,j,nlocal,NEWTON_PAIR,evdwl,0.0,fx,fy,fz,delx,dely,delz);
+                     tally_contact(i,j,nlocal,NEWTON_PAIR,evdwl,fx,fy,fz,delx,dely,delz,thr);
                    });
       continue;
     }
@@ -342,10 +351,10 @@ void PairGranHertzHistoryStribeckOpt::eval()
     int k = 0;
 #if GS_CONTACT_LANES
     for (; k + 1 < ncontact; k += 2)
-      contacts<v2d, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(s, b, cb, k, shearupdate);
+      contacts<v2d, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(s, b, cb, k, shearupdate, thr);
 #endif
     for (; k < ncontact; k++)
-      contacts<double, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(s, b, cb, k, shearupdate);
+      contacts<double, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(s, b, cb, k, shearupdate, thr);
   }
 }
 

@@ -51,10 +51,24 @@ class PairGranHertzHistoryStribeckOpt : public PairGranHertzHistoryStribeck {
     int nlocal, freeze_bit;
   };
 
-  template <int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK> void eval();
+  // the kernel over the atoms ilist[iifrom..iito), forces and torques added to f and
+  // torque, contacts gathered in cb: compute() runs it over all atoms, each thread of the
+  // /omp variant over its share into its own arrays (thr: its ThrData, else nullptr)
+  void eval_range(int iifrom, int iito, double **f, double **torque, Contacts &cb, void *thr);
+  // energy and virial of one contact when evflag: ev_tally_xyz(); the /omp variant's
+  // into its thread's accumulators
+  virtual void tally_contact(int i, int j, int nlocal, int newton_pair, double evdwl, double fx,
+                             double fy, double fz, double delx, double dely, double delz,
+                             void * /*thr*/)
+  {
+    ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+  }
+
+  template <int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
+  void eval(int iifrom, int iito, double **f, double **torque, Contacts &cb, void *thr);
   template <class T, int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
   void contacts(const GranularStribeck::HertzSettings &, const Block &, const Contacts &, int,
-                int);
+                int, void *thr);
 };
 
 }    // namespace LAMMPS_NS
