@@ -108,7 +108,7 @@ void PairGranHertzHistoryStribeckOpt::compute(int eflag, int vflag)
   // special bonds scale or skip pairs, fix rigid replaces masses by body masses: the exact
   // path handles both
 
-  if (atom->molecular != Atom::ATOMIC || fix_rigid) {
+  if (needs_exact_path()) {
     PairGranHertzHistoryStribeck::compute(eflag, vflag);
     return;
   }

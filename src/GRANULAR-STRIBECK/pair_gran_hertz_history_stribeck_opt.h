@@ -18,6 +18,8 @@ PairStyle(gran/hertz/history/stribeck/opt,PairGranHertzHistoryStribeckOpt);
 
 #include "pair_gran_hertz_history_stribeck.h"
 
+#include "atom.h"
+
 namespace LAMMPS_NS {
 
 // gran/hertz/history/stribeck with a compute() specialised at compile time on what the run
@@ -50,6 +52,10 @@ class PairGranHertzHistoryStribeckOpt : public PairGranHertzHistoryStribeck {
     const int *mask;
     int nlocal, freeze_bit;
   };
+
+  // special bonds scale or skip pairs, fix rigid replaces masses by body masses: then the
+  // exact path (compute_loop()) instead of the kernel
+  bool needs_exact_path() const { return atom->molecular != Atom::ATOMIC || fix_rigid; }
 
   // the kernel over the atoms ilist[iifrom..iito), forces and torques added to f and
   // torque, contacts gathered in cb: compute() runs it over all atoms, each thread of the

@@ -62,8 +62,7 @@ void PairGranHertzHistoryStribeckOMP::compute(int eflag, int vflag)
 
   update_rigid_masses();
 
-  // special bonds scale or skip pairs, fix rigid replaces masses: the serial style's loop
-  const bool exact = (atom->molecular != Atom::ATOMIC) || fix_rigid;
+  const bool exact = needs_exact_path();
   if (!exact && nthread_buffers < nthreads) {
     delete[] thread_buffers;
     thread_buffers = new Contacts[nthreads];
@@ -87,8 +86,7 @@ void PairGranHertzHistoryStribeckOMP::compute(int eflag, int vflag)
       compute_loop(ifrom, ito, shearupdate, thr->get_f(), thr->get_torque(),
                    [&](int i, int j, double evdwl, double fx, double fy, double fz,
                        double delx, double dely, double delz) {
-                     ev_tally_xyz_thr(this,i,j,nlocal,newton_pair,evdwl,0.0,fx,fy,fz,
-                                      delx,dely,delz,thr);
+                     tally_contact(i,j,nlocal,newton_pair,evdwl,fx,fy,fz,delx,dely,delz,thr);
                    });
     } else if (ito > ifrom) {
       eval_range(ifrom, ito, thr->get_f(), thr->get_torque(), thread_buffers[tid], thr);
