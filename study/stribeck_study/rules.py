@@ -9,6 +9,7 @@ not exist yet; the row says which are missing).
 """
 
 import math
+import os
 from collections import defaultdict
 from dataclasses import dataclass
 
@@ -17,7 +18,8 @@ import numpy as np
 from stribeck_analysis.collapse import rescale
 
 from . import paper as P
-from .data import dedupe, gammadot_of, identity_key, phi_of, seed_points
+from .data import (GAMMAN_DEFAULT, KN_DEFAULT, dedupe, definition, gammadot_of, identity_key,
+                   phi_of, seed_points)
 
 AGREES, DISAGREES, IDENTITY, INCONCLUSIVE, NOT_REACHED = (
     "agrees", "disagrees", "identity", "inconclusive", "not-reached")
@@ -451,6 +453,47 @@ def r1_3c(S, conv):
     lam = near[0]
     return [_mk(S, conv, ours=f"{lam:.2g}", err="-",
                 verdict=AGREES if 1e-3 <= lam <= 1e-1 else DISAGREES, note="", **kw)]
+
+
+#: R1.3d's campaign (its runs are counted from its campaign.yaml: judged when complete)
+R13D_CAMPAIGN = "table1-case1-quick-U0.316"
+R13D_U = 0.316
+
+
+def r1_3d(S, conv, cdir=None):
+    """R1.3d (diagnostic, 18 Dec 2026): case 1 at U = 0.316, where its Hertz stiffness
+    number is case 2's at U = 1, against case 2's phi_c: agrees if it has a phi_c within
+    |z| <= 2 of case 2's, disagrees if it has no significant peak or |z| > 2; not-reached
+    until every run of its campaign has a row. Role ``diagnostic``: counted apart."""
+    vc1, kn1, gn1, _ = P.TABLE1[1]
+    vc2, kn2, gn2, _ = P.TABLE1[2]
+    cdir = cdir or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "campaigns",
+                                R13D_CAMPAIGN)
+    want = len(definition(cdir)["runs"]) if os.path.isfile(os.path.join(cdir, "campaign.yaml")) \
+        else None
+    kw = dict(rule="R1.3d", fig="3", claim="Table 1 case 1 at U = 0.316 (case 2's stiffness "
+              "number): phi_c = case 2's at U = 1", source="173", paper="same phi_c (diagnostic)",
+              models="case 1 at U 0.316; case 2 at U 1", phi="scan", U="0.316, 1",
+              role="diagnostic")
+    r = S.phic_row("SH", vc1, R13D_U, conv, kn1, gn1)
+    have = int(r["runs"]) if r is not None and str(r.get("runs", "")).isdigit() else 0
+    if want is None or have < want:
+        return [_mk(S, conv, ours="-", err="-", verdict=NOT_REACHED,
+                    note=f"{have} of {want if want is not None else '?'} runs of {R13D_CAMPAIGN}"
+                    " (judged when complete)", **kw)]
+    a = phic_state(S, "SH", vc1, R13D_U, conv, (kn1, gn1))
+    b = phic_state(S, "SH", vc2, 1.0, conv, None if (kn2, gn2) == (KN_DEFAULT, GAMMAN_DEFAULT)
+                   else (kn2, gn2))
+    if b[0] != "found":
+        return [_mk(S, conv, ours="-", err="-", verdict=NOT_REACHED, note="case 2: " + b[-1], **kw)]
+    if a[0] == "no-peak":
+        return [_mk(S, conv, ours="no significant peak", err="-", verdict=DISAGREES,
+                    note="case 1 at U 0.316: " + a[1], **kw)]
+    if a[0] != "found":
+        return [_mk(S, conv, ours="-", err="-", verdict=NOT_REACHED, note=a[-1], **kw)]
+    d, e = a[1] - b[1], math.hypot(a[2], b[2])
+    return [_mk(S, conv, ours=f"{a[1]:.4f} - {b[1]:.4f} = {d:+.4f}", err=f(e, ".2g"),
+                verdict=by_pull(d / e), note=f"pull {d / e:+.2f}", **kw)]
 
 
 # ---- Figs. 4-5: collapse ------------------------------------------------------------------------------
@@ -1188,7 +1231,7 @@ def r1_8f(S, conv):
 #: every rule function, in the order of rules.md; those taking ``old`` get the former
 #: claims.tsv's verdicts by its claim names
 RULES = (r1_1a, r1_2a, r1_2b, r1_2c, r1_2d, r1_2e, r1_2f, r1_2g, r1_2h, r1_2i, r1_2j,
-         r1_3a, r1_3b, r1_3c, r1_4a, r1_4b, r1_4c, r1_4d, r1_4e, r1_6a, r1_6b, r1_7a, r1_7b,
+         r1_3a, r1_3b, r1_3c, r1_3d, r1_4a, r1_4b, r1_4c, r1_4d, r1_4e, r1_6a, r1_6b, r1_7a, r1_7b,
          r1_7c, r1_8a, r1_8b, r1_8c, r1_8d, r1_8e, r1_8f)
 #: the rules judged on the N = 2000 scene too (R1.0 Scene): those its campaign selects
 RULES_N2000 = (r1_1a, r1_2b, r1_3a, r1_7a, r1_7b)

@@ -302,3 +302,32 @@ def test_table1_cases_by_their_contact():
     b = {r.claim: r for r in R.r1_3b(S, "inner")}
     assert b["Table 1 cases 1 and 2: same phi_c"].verdict == R.DISAGREES   # 0.012 +- 0.0057
     assert b["Table 1 cases 3 and 4: same phi_c"].verdict == R.NOT_REACHED
+
+
+def test_r13d_diagnostic_judged_only_when_complete(tmp_path):
+    """R1.3d: case 1 at U 0.316 against case 2 at U 1; not-reached until its campaign's
+    every run has a row, then agrees / disagrees by the pull; counted apart (diagnostic)."""
+    cdir = tmp_path / "table1-case1-quick-U0.316"
+    cdir.mkdir()
+    (cdir / "campaign.yaml").write_text(
+        "scene: quick\nphi: [0.55, 0.56, 0.57]\nseeds: [1, 2]\nU: [0.316]\n"
+        "strain_transient: 0.2\nstrain_sample: 0.8\nmaterials:\n"
+        "  sh-case1: {model: sh, mu0: 1, Vc: 0.6, Kn: 1.5e6, kt: 1.5e6, gamman: 1.5e5}\n")
+    case2 = phic("SH", 6.0, 1, 0.5816, 0.0034)
+
+    def verdict(value, runs, err=0.003, status="ok"):
+        c1 = dict(phic("SH", 0.6, 0.316, value, err, status=status, Kn="1.5e+06"), runs=str(runs))
+        rows = R.r1_3d(study([], [case2, c1]), "inner", cdir=str(cdir))
+        assert len(rows) == 1 and rows[0].role == "diagnostic"
+        return rows[0]
+
+    assert verdict(0.5816, 5).verdict == R.NOT_REACHED         # 5 of 6 runs: not judged
+    assert "5 of 6 runs" in verdict(0.5816, 5).note
+    assert verdict(0.584, 6).verdict == R.AGREES               # +0.0024, se 0.0045
+    assert verdict(0.5944, 6).verdict == R.DISAGREES           # +0.0128: z 2.8
+    nopeak = verdict(None, 6, status="NoPeakError: no significant peak: best candidate 0.55")
+    assert nopeak.verdict == R.DISAGREES and nopeak.ours == "no significant peak"
+    assert verdict(None, 6, status="InsufficientDataError: x").verdict == R.NOT_REACHED
+    assert R.counts(R.r1_3d(study([], [case2, dict(phic("SH", 0.6, 0.316, 0.584, Kn="1.5e+06"),
+                                                    runs="6")]), "inner", cdir=str(cdir))) == \
+        {v: 0 for v in R.VERDICTS}
