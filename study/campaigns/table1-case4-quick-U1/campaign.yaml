@@ -7,6 +7,10 @@
 # 17 Dec 2026, 21:15, before any run: K_N was written 1.5e7 (1.5 MPa); Table 1 says 15 MPa
 # = 1.5e8 dyn/cm^2 (the cost is the same: the damping part sets the timestep).
 #   cd study && snakemake -n --config campaign=table1-case4-quick-U1 dt=3.6e-7
+# On a cluster pass the same dt=3.6e-7 (it sets only the cost and each job's Slurm time,
+# three times the cost; the runs measure their own timestep): at the default dt = 3.6e-5
+# the dry run prints 0.109 core-hours and the jobs would get the 10-minute minimum.
+#   snakemake --profile workflow/profiles/slurm --config campaign=table1-case4-quick-U1 dt=3.6e-7
 scene: quick
 phi: [0.57, 0.58, 0.585, 0.59, 0.595, 0.60, 0.61]
 seeds: [1]
