@@ -397,6 +397,12 @@ def r1_2j(S, conv):
 
 # ---- Fig. 3 and Table 1 ----------------------------------------------------------------------------
 
+def _case_contact(kn, gn):
+    """The ``contact`` argument of :func:`phic_state` for a Table 1 case: None for the
+    default contact (phic.tsv's rows of the default Kn and gamman), else ``(Kn, gamman)``."""
+    return None if (kn, gn) == (KN_DEFAULT, GAMMAN_DEFAULT) else (kn, gn)
+
+
 def r1_3a(S, conv):
     """R1.3a: Table 1 cases: SH at the case's Vc, Kn, gamman, U = 1 against 0.583 / 0.604.
     Only case 3 has the default contact of the rows read here (Kn 1.5 MPa, gamman 1.5e5);
@@ -405,7 +411,7 @@ def r1_3a(S, conv):
     for case, (vc, kn, gn, pv) in sorted(P.TABLE1.items()):
         claim = f"Table 1 case {case}: phi_c of SH Vc {vc:g}, Kn {kn / 1e7:g} MPa"
         out.append(_pull_row(S, conv, "R1.3a", "3", claim, "SH", vc, 1.0, pv,
-                             contact=None if (kn, gn) == (1.5e7, 1.5e5) else (kn, gn)))
+                             contact=_case_contact(kn, gn)))
     return out
 
 
@@ -417,8 +423,7 @@ def r1_3b(S, conv):
         sts = []
         for case in (a, b):
             vc, kn, gn, _ = P.TABLE1[case]
-            sts.append(phic_state(S, "SH", vc, 1.0, conv,
-                                  None if (kn, gn) == (1.5e7, 1.5e5) else (kn, gn)))
+            sts.append(phic_state(S, "SH", vc, 1.0, conv, _case_contact(kn, gn)))
         kw = dict(rule="R1.3b", fig="3", claim=f"Table 1 cases {a} and {b}: same phi_c",
                   source="173", paper="same phi_c", models=f"cases {a}, {b}", phi="scan", U="1")
         if all(st[0] == "found" for st in sts):
@@ -482,8 +487,7 @@ def r1_3d(S, conv, cdir=None):
                     note=f"{have} of {want if want is not None else '?'} runs of {R13D_CAMPAIGN}"
                     " (judged when complete)", **kw)]
     a = phic_state(S, "SH", vc1, R13D_U, conv, (kn1, gn1))
-    b = phic_state(S, "SH", vc2, 1.0, conv, None if (kn2, gn2) == (KN_DEFAULT, GAMMAN_DEFAULT)
-                   else (kn2, gn2))
+    b = phic_state(S, "SH", vc2, 1.0, conv, _case_contact(kn2, gn2))
     if b[0] != "found":
         return [_mk(S, conv, ours="-", err="-", verdict=NOT_REACHED, note="case 2: " + b[-1], **kw)]
     if a[0] == "no-peak":
