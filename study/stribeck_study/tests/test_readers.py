@@ -1,0 +1,43 @@
+"""The reader scripts whose output study/results.md quotes, run on the committed campaign
+tables: each test asserts the numbers the report's text states, so a change of the
+detector, a reader or a committed row that moves them fails here (not a verdict: R1's rows
+are the verdict engine's, test_rules.py)."""
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPTS = os.path.join(HERE, "..", "..", "scripts")
+CAMPAIGNS = os.path.join(HERE, "..", "..", "campaigns")
+
+
+def run_script(name):
+    return subprocess.run([sys.executable, os.path.join(SCRIPTS, name)], check=True,
+                          capture_output=True, text=True).stdout
+
+
+@pytest.mark.skipif(not os.path.isdir(os.path.join(CAMPAIGNS, "phic-quick-U0.01", "series")),
+                    reason="phic-quick-U0.01 has no kept series in this checkout")
+def test_fig7_u001_alpha_quakes_beta_smooth():
+    """results.md, Fig. 7: at U = 0.01, SH V_c 0.06 at 0.627 inner (I 2.6e-5, 3.1e-5) quakes
+    on two of three series in both seeds; CH mu0 0.2 at 0.616 and 0.627 inner is smooth in
+    all four runs; SH at 0.611 quakes in neither seed."""
+    rows = {}
+    for line in run_script("fig7-u001").splitlines():
+        if line.startswith("#"):
+            continue
+        f = line.split("\t")
+        rows[f[0]] = dict(phi=float(f[1]), I=float(f[5]), quaking=f[6])
+    assert len(rows) == 28
+    sh = {k: v for k, v in rows.items() if k.startswith("sh-vc0.06_")}
+    ch = {k: v for k, v in rows.items() if k.startswith("ch-mu0.2_")}
+    top = [v for v in sh.values() if abs(v["phi"] - 0.6269) < 1e-3]
+    assert [v["quaking"] for v in top] == ["yes", "yes"]
+    assert all(2e-5 < v["I"] < 4e-5 for v in top)
+    jammed = [v for v in ch.values() if v["phi"] > 0.615]
+    assert len(jammed) == 4 and all(v["quaking"] == "no" for v in jammed)
+    assert all(5e-6 < v["I"] < 3e-5 for v in jammed)
+    assert [v["quaking"] for v in sh.values() if abs(v["phi"] - 0.6111) < 1e-3] == ["no", "no"]
