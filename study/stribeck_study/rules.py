@@ -134,10 +134,12 @@ def _mk(S, conv, **kw):
     return Row(**kw)
 
 
-def phic_state(S, model, v, U, conv, contact=None):
+def phic_state(S, model, v, U, conv, contact=None, row=None):
     """``("found", phi_c, err)``, ``("no-peak", why)`` or ``("missing", why)``; ``contact``
-    ``(Kn, gamman)`` when not the default."""
-    r = S.phic_row(model, v, U, conv, *contact) if contact else S.phic_row(model, v, U, conv)
+    ``(Kn, gamman)`` when not the default; ``row``: the phic.tsv row when the caller has
+    looked it up already."""
+    r = row if row is not None else \
+        S.phic_row(model, v, U, conv, *contact) if contact else S.phic_row(model, v, U, conv)
     if r is None:
         return ("missing", f"no phi_c scan of {mat(model, v)} at U = {U:g}"
                 + (f", Kn {contact[0]:g}, gamman {contact[1]:g}" if contact else "") + " (phic.tsv)")
@@ -486,7 +488,7 @@ def r1_3d(S, conv, cdir=None):
         return [_mk(S, conv, ours="-", err="-", verdict=NOT_REACHED,
                     note=f"{have} of {want if want is not None else '?'} runs of {R13D_CAMPAIGN}"
                     " (judged when complete)", **kw)]
-    a = phic_state(S, "SH", vc1, R13D_U, conv, (kn1, gn1))
+    a = phic_state(S, "SH", vc1, R13D_U, conv, (kn1, gn1), row=r)
     b = phic_state(S, "SH", vc2, 1.0, conv, _case_contact(kn2, gn2))
     if b[0] != "found":
         return [_mk(S, conv, ours="-", err="-", verdict=NOT_REACHED, note="case 2: " + b[-1], **kw)]
