@@ -138,8 +138,7 @@ def phic_state(S, model, v, U, conv, contact=None, row=None):
     """``("found", phi_c, err)``, ``("no-peak", why)`` or ``("missing", why)``; ``contact``
     ``(Kn, gamman)`` when not the default; ``row``: the phic.tsv row when the caller has
     looked it up already."""
-    r = row if row is not None else \
-        S.phic_row(model, v, U, conv, *contact) if contact else S.phic_row(model, v, U, conv)
+    r = row if row is not None else S.phic_row(model, v, U, conv, *(contact or ()))
     if r is None:
         return ("missing", f"no phi_c scan of {mat(model, v)} at U = {U:g}"
                 + (f", Kn {contact[0]:g}, gamman {contact[1]:g}" if contact else "") + " (phic.tsv)")
