@@ -7,11 +7,8 @@ import os
 import subprocess
 import sys
 
-import pytest
-
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPTS = os.path.join(HERE, "..", "..", "scripts")
-CAMPAIGNS = os.path.join(HERE, "..", "..", "campaigns")
 
 
 def run_script(name):
@@ -19,8 +16,6 @@ def run_script(name):
                           capture_output=True, text=True).stdout
 
 
-@pytest.mark.skipif(not os.path.isdir(os.path.join(CAMPAIGNS, "phic-quick-U0.01", "series")),
-                    reason="phic-quick-U0.01 has no kept series in this checkout")
 def test_fig7_u001_alpha_quakes_beta_smooth():
     """results.md, Fig. 7: at U = 0.01, SH V_c 0.06 at 0.627 inner (I 2.6e-5, 3.1e-5) quakes
     on two of three series in both seeds; CH mu0 0.2 at 0.616 and 0.627 inner is smooth in
