@@ -52,6 +52,11 @@ foreach(_pkg IN LISTS _extra_pkgs)
     message(FATAL_ERROR "STOCK_LAMMPS_PACKAGES: '${_pkg}' is not a package of LAMMPS "
       "${STOCK_LAMMPS_VERSION}; its packages are: ${_all}")
   endif()
+endforeach()
+# only once every name is known: what a known package needs from the system comes second, so
+# a misspelt name is reported as such whether or not, for instance, FFTW is installed
+foreach(_pkg IN LISTS _extra_pkgs)
+  string(TOUPPER "${_pkg}" _pkg)
   list(APPEND _pkg_args -DPKG_${_pkg}=on)
   if(_pkg STREQUAL "KSPACE")
     # FFTW3 as a cluster has it (LAMMPS would fall back to its own KISS FFT without a word)

@@ -68,14 +68,24 @@ if ! have_tarball; then
            -o Dir::State::Lists="$apt/lists"
            -o Dir::Cache="$apt/cache" -o Dir::Cache::pkgcache= -o Dir::Cache::srcpkgcache=
            -o APT::Sandbox::User="$(id -un)")
-  apt-get "${aptopts[@]}" update -q >&2
-  # The .dsc of some releases is missing from the archive (answers 404) while the orig
-  # tarball downloads: apt-get then exits non-zero, so judge by the tarball and its checksum.
-  (cd "$cache" && apt-get "${aptopts[@]}" source --download-only "lammps=$version" >&2) || true
+  # apt's own output goes to a log, shown only when the download fails: the .dsc of some
+  # releases is missing from the archive (apt prints a 404 and exits non-zero) while the
+  # orig tarball downloads, so the tarball and its checksum decide, not apt's exit status
+  log=$apt/download.log
+  echo "get-stock-lammps: downloading the source of lammps $version from Debian ($suite)" >&2
+  dsc_ok=1
+  if apt-get "${aptopts[@]}" update -q > "$log" 2>&1; then
+    (cd "$cache" && apt-get "${aptopts[@]}" source --download-only "lammps=$version") \
+      >> "$log" 2>&1 || dsc_ok=0
+  fi
   if ! have_tarball; then
+    cat "$log" >&2
     echo "get-stock-lammps: could not download $orig with the expected SHA-256" >&2
     exit 1
   fi
+  [ "$dsc_ok" -eq 1 ] || echo "get-stock-lammps: the .dsc of this release is missing from" \
+    "the archive (not an error: the tarball is what is built, checked by SHA-256; apt's log:" \
+    "$log)" >&2
 fi
 
 echo "get-stock-lammps: unpacking $orig" >&2
