@@ -234,5 +234,6 @@ done
 
 $PYTHON "$top/bench/table.py" "$work" "$mode"
 
-# pair granular/stribeck against stock pair granular on the same scene (issue 22)
+# pair granular/stribeck against stock pair granular on the same scene: what the cap costs
+# on top of the stock style it wraps
 "$top/bench/granular_stribeck.sh" "$build" "$reps"

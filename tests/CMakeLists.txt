@@ -140,7 +140,7 @@ endforeach()
 set_tests_properties(pair_opt_np1 pair_opt_np2 restart_roundtrip_opt_np1 restart_roundtrip_opt_np2
   PROPERTIES ENVIRONMENT "${MPI_ENV};GS_LMP=${LMP_EXE}")
 
-# pair granular/stribeck (issue 22)
+# pair granular/stribeck: the cap on the tangential models of stock pair granular
 include(${CMAKE_CURRENT_SOURCE_DIR}/granular.cmake)
 
 # the study's tests (study/tests: its Snakemake workflow), where the study is there; the

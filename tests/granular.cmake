@@ -1,4 +1,4 @@
-# pair granular/stribeck (issue 22): the cap contact by contact, mixing, restart, bad input
+# pair granular/stribeck: the cap contact by contact, mixing, restart, bad input
 # (gtest on 1 and 2 ranks); stock pair granular digit for digit at vc = inf on a sheared
 # packing, three sub-model combinations, 1 and 2 ranks (granular_stock.sh)
 

@@ -1,5 +1,6 @@
-// The Stribeck friction law at its own extremes (issue 8): v_T = 0 with V_c = 0, v_T just
-// above and just below V_c, V_c = 1e-300 and 1e300, mu0 = 0; finite for every finite input
+// The Stribeck friction law at its own extremes, where a division or a comparison could
+// give NaN, inf or the wrong branch: v_T = 0 with V_c = 0, v_T just above and just below
+// V_c, V_c = 1e-300 and 1e300, mu0 = 0; finite for every finite input
 #include "stribeck_friction.h"
 
 #include <gtest/gtest.h>

@@ -251,20 +251,3 @@ def _edges(centres):
     mid = 0.5 * (c[1:] + c[:-1])
     return np.concatenate([[2 * c[0] - mid[0]], mid, [2 * c[-1] - mid[-1]]])
 
-
-def plot_mu_pairs(panels, path=None):
-    """mu_eff(I) of CH/SH pairs (the paper's Fig. 6), one panel per pair.
-
-    Parameters
-    ----------
-    panels : list of tuple
-        ``(title, rows, plateau or None)``; rows are campaign-table rows (dicts with
-        ``model``, ``I``, ``mu_eff``, ``mu_eff_se``).
-    """
-    fig, axes = _figure(len(panels))
-    fig.set_size_inches(4.4 * len(panels), 3.4)
-    for ax, (title, rows, plat) in zip(axes, panels):
-        _mu_panel(ax, [r["I"] for r in rows], [r["mu_eff"] for r in rows],
-                  [r["mu_eff_se"] for r in rows], [r["model"] for r in rows], plat, title,
-                  plat and f"plateau {plat.value:.3f} ± {plat.se:.2g}")
-    return _save(fig, path)

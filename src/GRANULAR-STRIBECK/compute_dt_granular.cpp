@@ -389,8 +389,8 @@ double ComputeDtGranular::power(const std::vector<double> &w)
   const int ncontact = ci.size();
 
   // the start: a hash of the atom ID per component (the same on any number of ranks).
-  // Not LAMMPS' RanPark (issue 21 asked for it): another start changes the limit's last
-  // digits, hence the timestep of every in.shear run and the runs of the campaigns
+  // Kept rather than LAMMPS' RanPark: another start changes the limit's last digits,
+  // hence the timestep of every in.shear run and the runs of the campaigns
 
   for (int i = 0; i < nlocal; i++)
     for (int d = 0; d < 3; d++) {
