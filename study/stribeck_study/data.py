@@ -23,7 +23,7 @@ from stribeck_analysis.readers import load_run
 from stribeck_analysis.tables import read_table
 
 KN_DEFAULT, GAMMAN_DEFAULT = 1.5e7, 1.5e5
-SCENE_N = {"quick": 500, "paper": 2000}
+SCENE_N = {"quick": 500, "mid": 980, "paper": 2000}
 CONVENTIONS = ("inner", "centre")
 #: the series the quake verdict reads (R1.0), as ``Run.signal`` names them
 QUAKE_SIGNALS = ("szz", "Z", "eel")

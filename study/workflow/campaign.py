@@ -293,8 +293,9 @@ def pending(camp):
 
 def cost(camp, runs, dt=3.6e-5, us=0.2):
     """Core-hours of runs: steps = strain * Z0/phi / (U dt), Z0 = 10.786 cm/phi (both
-    scenes), atoms = 550 (quick) or 2200 (paper), us microseconds per atom-step."""
-    atoms = 2200 if camp["scene"] == "paper" else 550
+    scenes), atoms = grains and wall grains (550 quick, 1078 mid, 2200 paper), us microseconds
+    per atom-step."""
+    atoms = {"quick": 550, "mid": 1078, "paper": 2200}[camp["scene"]]
     return sum(camp["strain"] * (10.786 / float(r["phi"])) / (float(r["U"]) * dt) * atoms * us * 1e-6 / 3600
                for r in runs)
 

@@ -16,7 +16,7 @@ definitions:
 required: [scene, phi, seeds, U, strain_transient, strain_sample, materials]
 additionalProperties: false
 properties:
-  scene: {type: string, enum: [quick, paper]}
+  scene: {type: string, enum: [quick, mid, paper]}
   phi: {$ref: "#/definitions/phi_list"}
   seeds:
     type: array

@@ -5,18 +5,31 @@
 # torques (%.17g), the contact forces and every column of the time series but v_eel must be
 # identical; the summary lines must agree but for eel; and the run must exercise the cap
 # (>= 5 % of the contacts sliding, |F_T| = mu0 |F_N|) and SH must tally an elastic energy.
+# CH as the decks run it by default (chstyle plugin: the plugin's style at vc inf) must be
+# stock's dump and SH's series with the energy, digit for digit: CH and SH then have the
+# same three series for the quake detector.
 set -eu
 lmp=$1 plugin=$2 examples=$3 packing=$4 np=$5 mpiexec=${6:-mpirun}
 run() {
   if [ "$np" -gt 1 ]; then "$mpiexec" -np "$np" "$lmp" "$@"; else "$lmp" "$@"; fi
 }
-for m in ch sh; do
+for m in ch sh chp; do
   run -nocite -screen none -log reg_np${np}_$m.log -in "$examples/regression/in.regression" \
     -var plugin "$plugin" -var shear "$examples/shear/in.shear" -var packing "$packing" \
-    -var model $m -var out reg_np${np}_$m
+    -var model ${m:0:2} -var chstyle "$([ $m = chp ] && echo plugin || echo stock)" \
+    -var out reg_np${np}_$m
 done
-a=reg_np${np}_ch b=reg_np${np}_sh
+a=reg_np${np}_ch b=reg_np${np}_sh c=reg_np${np}_chp
 status=0
+grep -q "^pair_style = gran/hertz/history/stribeck$" $c.params \
+  || { echo "FAIL: chstyle plugin did not run gran/hertz/history/stribeck"; status=1; }
+grep -q "^pair_style = gran/hertz/history$" $a.params \
+  || { echo "FAIL: chstyle stock did not run gran/hertz/history"; status=1; }
+if cmp -s $a.dump $c.dump && cmp -s $a.contacts $c.contacts && cmp -s $b.series $c.series; then
+  echo "ok: CH as the plugin at vc inf: stock's dump and contacts, SH's series with v_eel"
+else
+  echo "FAIL: CH as the plugin at vc inf differs from stock CH or from SH vc inf"; status=1
+fi
 for ext in dump contacts; do
   if cmp -s $a.$ext $b.$ext; then
     echo "ok: $a.$ext and $b.$ext identical ($(wc -l < $a.$ext) lines)"
