@@ -147,7 +147,10 @@ class Study:
 
     def phic_row(self, model, value, U, convention, kn=KN_DEFAULT, gamman=GAMMAN_DEFAULT):
         """The phic.tsv row of a material (CH by mu0, SH by Vc; contact Kn, gamman) at U,
-        or None."""
+        or None. Where several campaigns hold the material at U (a scan and a campaign of a
+        few phi, such as a longer window at two of them), the scan: the row with the most
+        runs, the first of those."""
+        found = []
         for r in self.phic:
             if r["model"] != model or r["convention"] != convention or \
                     r["scene"] != self.scene or r.get("prep", "frictionless") != "frictionless" \
@@ -156,8 +159,8 @@ class Study:
             v = r["mu0"] if model == "CH" else r["Vc"]
             if math.isclose(float(v), float(value), rel_tol=1e-6) and \
                     math.isclose(float(r["U"]), float(U)):
-                return r
-        return None
+                found.append(r)
+        return max(found, key=lambda r: int(r.get("runs") or 0), default=None)
 
     def phic_value(self, model, value, U, convention):
         """``(phi_c, err)`` or None (no row, or no phi_c); the default contact."""

@@ -331,3 +331,15 @@ def test_r13d_diagnostic_judged_only_when_complete(tmp_path):
     assert R.counts(R.r1_3d(study([], [case2, dict(phic("SH", 0.6, 0.316, 0.584, Kn="1.5e+06"),
                                                     runs="6")]), "inner", cdir=str(cdir))) == \
         {v: 0 for v in R.VERDICTS}
+
+
+def test_phic_row_takes_the_scan_not_a_shorter_campaign():
+    # a campaign of two phi (a longer window) before the scan in phic.tsv must not shadow it:
+    # the first match has no phi_c, the scan of 39 runs has one
+    window = dict(phic("SH", 0.06, 1, None), runs="4", campaign="window")
+    scan = dict(phic("SH", 0.06, 1, 0.5825), runs="39", campaign="scan")
+    S = study([], [window, scan])
+    assert S.phic_row("SH", 0.06, 1, "inner")["campaign"] == "scan"
+    S = study([], [scan, window])
+    assert S.phic_row("SH", 0.06, 1, "inner")["campaign"] == "scan"
+    assert S.phic_row("SH", 0.6, 1, "inner") is None
