@@ -1,9 +1,12 @@
 #!/bin/bash
 # make demo (scripts/demo.sh BUILD_DIR): the quick scene of doc/scenes.md above phi_c.
 # Prepares one packing (N = 500, phi = 0.63), shears it at U = 1 cm/s over a strain of 1
-# with CH (stock gran/hertz/history, mu0 = 0.2) and SH (gran/hertz/history/stribeck,
-# mu0 = 1, Vc = 0.06 cm/s) side by side on two cores, and draws the two stress time series
-# side by side (as Fig. 7 b-c of Lo & Tsai) with the analysis package.
+# with CH (mu0 = 0.2: gran/hertz/history/stribeck at vc inf, stock gran/hertz/history digit
+# for digit, which tallies the elastic energy) and SH (mu0 = 1, Vc = 0.06 cm/s) side by side
+# on two cores, draws the two stress time series side by side (as Fig. 7 b-c of Lo & Tsai)
+# with the analysis package, and says what each run shows (events per unit strain, drop
+# sizes over the mean stress, the two-of-three quake verdict on sigma_zz, Z and the elastic
+# energy) beside what the paper says.
 # Environment: DEMO_STRAIN (default 1.0: transient 0.2 + window), DEMO_OUT (folder),
 # DEMO_SF (default "-sf opt"; empty: the exact pair style).
 set -euo pipefail
@@ -25,8 +28,8 @@ echo "demo: preparing the quick packing, phi = 0.63 (log $out/log.prepare)"
   -var scene quick -var phi 0.63 -var seed 1 -var out packing
 grep '^prepare: measured' log.prepare
 
-# -sf opt: SH runs gran/hertz/history/stribeck/opt, the same numbers digit for digit in less
-# time (doc/benchmarks.md); CH stays stock gran/hertz/history, which has no opt variant
+# -sf opt: both run gran/hertz/history/stribeck/opt, the same numbers digit for digit in less
+# time (doc/benchmarks.md)
 common=(-nocite -screen none ${DEMO_SF--sf opt} -in "$top/examples/shear/in.shear" -var plugin "$plugin"
         -var scene quick -var packing packing -var U 1.0
         -var strain_transient 0.2 -var strain_sample "$window" -var dthermo 0.05)
@@ -45,6 +48,6 @@ fi
 grep -h '^summary:' log.ch log.sh
 
 echo "demo: drawing the time series"
-(cd "$top/analysis" && $python -m stribeck_analysis timeseries -q "$out/ch" "$out/sh" \
-   -o "$out/demo-timeseries.png")
+(cd "$top/analysis" && $python -m stribeck_analysis timeseries -q --compare-paper \
+   "$out/ch" "$out/sh" -o "$out/demo-timeseries.png")
 echo "demo: figure $out/demo-timeseries.png (wall time ${SECONDS} s)"

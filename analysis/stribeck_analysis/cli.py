@@ -59,7 +59,8 @@ def _load(paths, quiet=False, tables=False):
 
 
 def _quake_kw(a):
-    return dict(k=a.k, frac=a.frac, min_events=a.min_events, asym=a.asym)
+    return dict(k=a.k, frac=a.frac, min_events=a.min_events, asym=a.asym,
+                min_rate=a.min_rate)
 
 
 def cmd_summary(a, runs):
@@ -196,17 +197,52 @@ def cmd_statediagram(a, runs):
         plots.plot_state_diagram(panels, a.output)
 
 
+def _word(v):
+    return "-" if v is None else ("yes" if v else "no")
+
+
 def cmd_timeseries(a, runs):
     from . import plots
-    res = [qk.run_quakes(r, a.signal, **_quake_kw(a)) for r in runs]
-    rows = []
-    for r, q in zip(runs, res):
+    kw = _quake_kw(a)
+    res = [qk.run_quakes(r, a.signal, **kw) for r in runs]
+    votes = [qk.vote(r, **kw) for r in runs]
+    rows, means = [], []
+    for r, q, v in zip(runs, res, votes):
         w = r.window
-        rows.append((r.prefix, r["model"], r["phi"], r["U"], float(r.wall_mean("szz")[w].mean()),
-                     float(r.wall_mean("sxz")[w].mean()), q.n_events, q.quaking))
-    _table("run model phi U mean_szz mean_sxz quake_events quaking".split(), rows)
+        mszz = float(r.wall_mean("szz")[w].mean())
+        means.append(mszz)
+        drops = q.sizes / abs(mszz) if q.n_events and mszz else []
+        rows.append((r.prefix, r["model"], r["phi"], r["U"], summarize(r).I.value, mszz,
+                     float(r.wall_mean("sxz")[w].mean()), q.n_events, q.quaking, q.rate,
+                     float(np.median(drops)) if len(drops) else "-",
+                     *(_word(v.by[s].quaking) if s in v.by else "-" for s in qk.VOTE_SIGNALS),
+                     _word(v.quaking)))
+    _table("run model phi U I mean_szz mean_sxz quake_events quaking events_per_strain "
+           "median_drop_over_mean szz Z eel two_of_three".split(), rows)
+    if a.compare_paper:
+        _compare_paper(runs, votes, means)
     if a.output:
         plots.plot_timeseries(runs, res, a.output)
+
+
+def _compare_paper(runs, votes, means):
+    """What Fig. 7 of Lo & Tsai shows (its lines 233-235) beside what these runs show."""
+    by = {r["model"]: (r, v, m) for r, v, m in zip(runs, votes, means)}
+    print("# the paper (Lo & Tsai, lines 233-235, Fig. 7 at U = 0.01 cm/s, I ~ 1e-5): SH "
+          "quakes (quasi-periodic growths and sudden drops of stress), CH is relatively smooth "
+          "(occasional small drops), and CH's stress is almost five times SH's")
+    if "CH" not in by or "SH" not in by:
+        return
+    (rc, vc, mc), (rs, vs, ms) = by["CH"], by["SH"]
+    say = {True: "quakes", False: "does not quake", None: "has no verdict (a series missing)"}
+    agree = vs.quaking is True and vc.quaking is False
+    print(f"# these runs (U = {rs['U']:g} cm/s, phi = {rs['phi']:g}, I = "
+          f"{summarize(rs).I.value:.2g} SH, {summarize(rc).I.value:.2g} CH): SH "
+          f"{say[vs.quaking]}, CH {say[vc.quaking]} (two of sigma_zz, Z, elastic energy); "
+          f"CH's mean sigma_zz is {mc / ms:.2f} times SH's")
+    print("# so the runs " + ("agree with the paper on quaking" if agree else
+                             "do not show the paper's contrast (SH quaking, CH smooth)") +
+          ("" if 4.5 <= mc / ms <= 5.5 else "; the stress ratio is not 'almost five'"))
 
 
 def cmd_until_precise(a):
@@ -261,6 +297,13 @@ def build_parser():
             p.add_argument("--asym", type=float, default=qk.ASYM,
                            help="a 'quaking' verdict needs this many times as many sudden "
                                 f"drops as sudden rises (default {qk.ASYM:g})")
+            p.add_argument("--min-rate", type=float, default=qk.MIN_RATE,
+                           help="a 'quaking' verdict needs this many events per unit strain "
+                                f"too (default {qk.MIN_RATE:g})")
+        if name == "timeseries":
+            p.add_argument("--compare-paper", action="store_true",
+                           help="say what Fig. 7 of the paper shows beside what a CH and an "
+                                "SH run show")
     up = sub.add_parser(
         "until-precise", help="run in.shear for longer windows until its means are precise",
         description="Runs the command (one run of examples/shear/in.shear) for a window of "

@@ -44,6 +44,11 @@ FRAC = 0.05
 GAP = 2
 MIN_EVENTS = 3
 ASYM = 3.0
+MIN_RATE = 0.0
+
+#: the three series a run's vote reads (study/rules.md R1.0, R2.0): the wall-mean normal
+#: stress, the coordination number and the elastic energy of the contacts
+VOTE_SIGNALS = ("szz", "Z", "eel")
 
 
 def step_noise(y):
@@ -141,7 +146,7 @@ def _events(y, strain, noise, c, k, frac, gap):
 
 
 def detect_quakes(y, strain=None, c=C_STEP, k=K_NOISE, frac=FRAC, gap=GAP,
-                  min_events=MIN_EVENTS, asym=ASYM):
+                  min_events=MIN_EVENTS, asym=ASYM, min_rate=MIN_RATE):
     """Find quake events in a series (rule in the module doc).
 
     Parameters
@@ -152,6 +157,10 @@ def detect_quakes(y, strain=None, c=C_STEP, k=K_NOISE, frac=FRAC, gap=GAP,
         Strain of each sample (for the rate and event positions); default: the index.
     c, k, frac, gap, min_events, asym : float, float, float, int, int, float
         Thresholds of the rule.
+    min_rate : float
+        Events per unit strain a verdict needs besides ``min_events``: the count needed is
+        ``max(min_events, ceil(min_rate * strain span))``, so that windows of different
+        length are held to the same rate.
 
     Returns
     -------
@@ -168,7 +177,8 @@ def detect_quakes(y, strain=None, c=C_STEP, k=K_NOISE, frac=FRAC, gap=GAP,
     rises = len(_events(-y, strain, noise, c, k, frac, gap))
     span = float(strain[-1] - strain[0])
     rate = len(events) / span if span > 0 else math.nan
-    quaking = len(events) >= min_events and len(events) >= asym * rises
+    need = max(min_events, math.ceil(min_rate * span - 1e-9) if span > 0 else 0)
+    quaking = len(events) >= need and len(events) >= asym * rises
     return QuakeResult(events, noise, k * noise, span, rate, quaking, rises)
 
 
@@ -182,3 +192,37 @@ def ccdf(sizes):
     """Complementary cumulative distribution ``(sorted sizes, P(size >= s))``."""
     s = np.sort(np.asarray(sizes, float))
     return s, 1.0 - np.arange(len(s)) / max(len(s), 1)
+
+
+@dataclass
+class Vote:
+    """Two-of-three verdict of one run: ``quaking`` is None when a series is missing (a
+    stock CH run tallies no elastic energy: its ``eel`` is 0 throughout)."""
+
+    quaking: object
+    by: dict
+    missing: tuple
+
+    @property
+    def detail(self):
+        return ", ".join(f"{s} {'yes' if q.quaking else 'no'} ({q.n_events})"
+                         for s, q in self.by.items()) + \
+            "".join(f", {s} missing" for s in self.missing)
+
+
+def vote(run, signals=VOTE_SIGNALS, **kw):
+    """:func:`run_quakes` on each of ``signals``; quaking when at least two of the three
+    say so, None (not judged) when one of them is missing or identically zero."""
+    by, missing = {}, []
+    for s in signals:
+        try:
+            y = run.signal(s)[run.window]
+        except ValueError:
+            missing.append(s)
+            continue
+        if not np.any(y):
+            missing.append(s)
+            continue
+        by[s] = run_quakes(run, s, **kw)
+    n = sum(q.quaking for q in by.values())
+    return Vote(None if missing else n >= 2, by, tuple(missing))

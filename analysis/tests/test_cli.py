@@ -66,8 +66,14 @@ def test_help_lists_commands():
 def test_timeseries_end_to_end(tmp_path):
     fig = tmp_path / "demo.png"
     p = cli("timeseries", os.path.join(FIXTURES, "ch_smooth"),
-            os.path.join(FIXTURES, "sh_quake.params"), "-o", fig)
+            os.path.join(FIXTURES, "sh_quake.params"), "-o", fig, "--compare-paper")
     ch, sh = table(p.stdout)
+    # sigma_zz: SH's 6 drops of 400 over a strain of 0.4, a third of its mean stress
+    assert float(sh["events_per_strain"]) == pytest.approx(15.0, rel=0.01)
+    assert float(sh["median_drop_over_mean"]) == pytest.approx(400 / 1197.5, rel=0.05)
+    assert ch["events_per_strain"] == "0" and ch["median_drop_over_mean"] == "-"
+    assert "the paper (Lo & Tsai, lines 233-235" in p.stdout
+    assert "CH's mean sigma_zz is 4.18 times SH's" in p.stdout
     assert ch["model"] == "CH" and sh["model"] == "SH"
     assert float(ch["mean_szz"]) == pytest.approx(5000, rel=2e-3)
     assert float(ch["mean_sxz"]) == pytest.approx(600, rel=2e-3)

@@ -99,3 +99,39 @@ def test_sawtooth_has_no_sudden_rises():
     y = sawtooth(1000, 8, 800.0, 1200.0) + np.random.default_rng(2).normal(0, 2, 1000)
     q = detect_quakes(y)
     assert q.n_events == 8 and q.n_rises == 0 and q.quaking
+
+
+def test_min_rate_holds_windows_to_a_rate():
+    # 8 drops over a strain of 0.4: 20 per unit strain
+    y = sawtooth(2000, 8, 800.0, 1200.0) + np.random.default_rng(4).normal(0, 2, 2000)
+    strain = np.linspace(0.2, 0.6, 2000)
+    assert detect_quakes(y, strain, min_rate=19.0).quaking
+    assert not detect_quakes(y, strain, min_rate=21.0).quaking     # needs ceil(8.4) = 9
+    assert detect_quakes(y, strain, min_rate=0.0, min_events=8).quaking
+
+
+class _Run:
+    """The part of readers.Run that quake.vote reads."""
+
+    def __init__(self, cols, n):
+        self.series = dict(cols, v_strain=np.linspace(0.0, 0.5, n))
+        self.window = slice(0, n)
+
+    def signal(self, name):
+        col = f"v_{name}"
+        if col not in self.series:
+            raise ValueError(col)
+        return self.series[col]
+
+
+def test_vote_two_of_three_and_missing_energy():
+    from stribeck_analysis.quake import vote
+    n, rng = 2000, np.random.default_rng(8)
+    quake = sawtooth(n, 10, 800.0, 1200.0) + rng.normal(0, 2, n)
+    smooth = 1000.0 + rng.normal(0, 2, n)
+    v = vote(_Run(dict(v_szz=quake, v_Z=quake / 200, v_eel=smooth), n))
+    assert v.quaking is True and not v.missing and v.by["eel"].quaking is False
+    v = vote(_Run(dict(v_szz=quake, v_Z=smooth / 200, v_eel=smooth), n))
+    assert v.quaking is False
+    v = vote(_Run(dict(v_szz=quake, v_Z=quake / 200, v_eel=np.zeros(n)), n))
+    assert v.quaking is None and v.missing == ("eel",) and "eel missing" in v.detail

@@ -8,7 +8,9 @@ Commands (paths relative to the repository; ``--top`` is the repository, default
 - ``claims``: ``study/tables/claims.tsv`` (every rule of rules.md, both conventions);
 - ``figures``: ``study/figures/fig{1,2,4,5,6,7,8}_*.png``;
 - ``report``: the generated parts of ``study/results.md``, between its
-  ``<!-- generated: NAME -->`` and ``<!-- end -->`` lines.
+  ``<!-- generated: NAME -->`` and ``<!-- end -->`` lines;
+- ``calibrate``: the quake detector Q2's calibration (rules.md R2.Q) on the held-out runs,
+  ``study/tables/quake-calibration.tsv``.
 """
 
 import argparse
@@ -24,7 +26,7 @@ def _studies(top, phic=None):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="stribeck_study", description=__doc__.split("\n")[0])
-    ap.add_argument("command", choices=("phic-verdicts", "claims", "figures", "report"))
+    ap.add_argument("command", choices=("phic-verdicts", "claims", "figures", "report", "calibrate"))
     ap.add_argument("--which", choices=("all", "phic", "rheology"), default="all",
                     help="figures: Figs. 1-2 (phic), 4-8 (rheology) or all")
     ap.add_argument("--top", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
@@ -39,6 +41,13 @@ def main(argv=None):
         studies = _studies(top, os.devnull)
         for ln in tables.phic_verdict_columns(raw, studies):
             print(ln)
+        return 0
+    if a.command == "calibrate":
+        from . import quake_calibration as qc
+        text, chosen = qc.report(top, os.path.join(st, "tables", "quake-calibration.tsv"))
+        print(text, end="")
+        print("chosen: " + (" ".join(f"{k}={v:g}" for k, v in chosen.items()) if chosen
+                            else "none within the bounds"), file=sys.stderr)
         return 0
     studies = _studies(top)
     if a.command == "claims":

@@ -187,7 +187,9 @@ def load(top, scene="quick", phic_path=None):
         if not os.path.isfile(table) or os.path.getsize(table) == 0:
             continue
         camp = definition(d)
-        if camp["prep"] != "frictionless" or camp["scene"] != scene:
+        # the quake detector's calibration runs are held out of every verdict (rules.md R2.0)
+        if camp["prep"] != "frictionless" or camp["scene"] != scene or \
+                name.startswith("quake-calib"):
             continue
         camps.append(name)
         quakes = {q["run"]: q for q in read_tsv(os.path.join(d, "quakes.tsv"))}
