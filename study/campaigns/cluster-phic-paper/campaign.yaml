@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # For a cluster (issue 13 item 6; issue 12's Figs. 1-2 at the paper's size and speeds): phi_c
 # of the paper's eight materials in the paper scene (N = 2000) at U = 0.01 and 1 cm/s, the
 # two speeds of the paper's Figs. 1-2, three seeds. Not run here: see `snakemake

@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # For a cluster (issue 13 item 6): the collapse and mu_eff(I) of the paper's Figs. 4-6 in the
 # paper scene (N = 2000) over the paper's five decades of driving speed, U = 0.01 ... 100
 # cm/s, for the four CH/SH pairs, on both sides of phi_c (0.55 ... 0.65), one seed. The

@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # For a cluster (issue 13 item 6): the state diagram of the paper's Fig. 8 in the paper scene
 # (N = 2000): SH at thirteen phi x ten onset speeds Vc (6e-6 ... 6000 cm/s) at the paper's
 # three driving speeds U = 0.01, 1 and 100 cm/s, one seed; quake verdicts go to quakes.tsv.

@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # N = 2000 (paper scene), the 0.607 pair at U = 1 (issue 19 item 6): does the plateau of
 # xi_Z (phic-paper-U1: CH 0.27-0.30 over phi 0.595-0.606 inner, then 0.09 at 0.611) sharpen
 # into the paper's peak when the window is longer? The paper states no window length (its

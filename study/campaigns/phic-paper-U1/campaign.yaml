@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # The finite-size check of phi_c (issue 12, item 5): the paper's scene (N = 2000, 10 x 10 cm
 # cell, doc/scenes.md) at U = 1 cm/s for the CH mu0 = 0.2 / SH Vc = 0.06 pair, the same phi
 # grid and strains as the quick scene's study/campaigns/phic-quick-U1. About 4x the cost per run.

@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # U = 0.01 cm/s, the paper's lowest speed (issue 19 item 1), quick scene (N = 500). Written
 # 17 Dec 2026 after study/rules.md (R1) and before any of its rows. One campaign serves:
 # - phi_c of the 0.607 pair (CH mu0 0.2 / SH Vc 0.06) at U = 0.01 (R1.2b, R1.2h: phi_c

@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # Fig. 2a's condition (issue 19 item 3; caption, line 138: "mu0 in the CH model, with U=0.1
 # cm/s"): CH phi_c at U = 0.1 for mu0 = 0.001, 0.5 and 1.0 (mu0 = 0.2 is phic-quick-U0.1),
 # quick scene, strains as phic-quick-U0.1. Written 17 Dec 2026 after study/rules.md (R1.2a-d,

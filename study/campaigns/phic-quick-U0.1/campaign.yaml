@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # phi_c of the CH mu0 = 0.2 / SH Vc = 0.06 pair at U = 0.1 cm/s, quick scene (N = 500), over
 # a narrow phi window (issue 12, item 5): the pair's phi_c at U = 1 is 0.587 / 0.590
 # (centre), 0.603 / 0.605 (inner); the window covers both conventions +-0.02. At U = 0.1

@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # V_c = 60 cm/s at U = 1 (Fig. 2b, lambda_SH 0.6), written 17 Dec 2026 after the rows of
 # phic-quick-U1-vcidentity showed that V_c = 60 is not CH mu0 = 1 by construction: at phi
 # 0.58 and 0.60 (seed 1) a contact slid faster than 60 cm/s and the trajectory departed

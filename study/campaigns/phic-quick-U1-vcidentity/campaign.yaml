@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # V_c = 60, 600 and 6e4 cm/s at U = 1 (Fig. 2b's top decades, issue 19 item 5): if no contact
 # slides faster than 60 cm/s in these runs, SH is CH mu0 = 1 digit for digit, as V_c = 6000
 # was in all 84 matched rows (R1.0, "Runs identical by construction"; R1.2f). Three phi of

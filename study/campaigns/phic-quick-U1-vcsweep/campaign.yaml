@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # Fig. 2b's V_c sweep at U = 1 cm/s (issue 19 item 5), quick scene: the V_c of the paper's ten
 # decades that phic-quick-U1 lacks, below the weakening threshold and around it. Written 17
 # Dec 2026 after study/rules.md (R1.2e, R1.2g, R1.3c judge it). Grids as phic-quick-U1's

@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # phi_c of the paper's eight materials at U = 1 cm/s, quick scene (N = 500).
 # The CH mu0 = 0.2 / SH Vc = 0.06 pair (paper: phi_c = 0.607 +- 0.003 for both), 10 phi x 3
 # seeds, ran first, on 13 Dec 2026, with the runner this file replaces (its rows carry code

@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # The volume-fraction convention, settled with the paper's four CH materials together
 # (issue 12, item 1): phi_c of CH mu0 = 0.001, 0.2, 0.5, 1.0 at U = 10 cm/s, quick scene.
 # U = 10: at U = 100 xi_Z(phi) shows no significant peak (study/campaigns/phic-quick-U100), and

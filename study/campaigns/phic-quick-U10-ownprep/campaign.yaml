@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # The preparation protocol's effect on phi_c (issue 12, item 1): the CH mu0 = 0.2 / SH
 # Vc = 0.06 pair at U = 10 cm/s as in study/campaigns/phic-quick-U10-ch, but every packing
 # compressed with the material's own friction (prep = own) instead of frictionless.

@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # The frictionless-packing baseline of SH Vc = 0.06 at U = 10 cm/s (issue 12, item 1): the
 # protocol's effect on SH's phi_c is study/campaigns/phic-quick-U10-ownprep (prep = own) against
 # this (the same phi, seeds and strains, packings compressed frictionless, as

@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # phi_c of the paper's eight materials at U = 100 cm/s, quick scene (N = 500)
 #   cd study && snakemake --cores 2 --config campaign=phic-quick-U100 commit=yes
 # The paper's phi_c (../shared/reference/SCENE.md) lie between 0.583 and 0.632; the phi grid

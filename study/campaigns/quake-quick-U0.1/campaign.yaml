@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # The quaking time series (paper Fig. 7, issue 13 item 3): CH mu0 = 0.2 and SH Vc = 0.06
 # cm/s at the same phi above phi_c (0.587 centre, 0.603 inner at U = 1: study/results.md) at
 # the lowest inertial number affordable here, U = 0.1 cm/s (I about 1e-4 at phi 0.62 from

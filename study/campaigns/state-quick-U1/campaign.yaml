@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # The state diagram (paper Fig. 8, issue 13 item 4) at U = 1 cm/s, quick scene (N = 500):
 # SH over phi (5 values, 0.02 apart, across every phi_c of study/results.md) x ten onset
 # speeds Vc a decade apart (6e-6 ... 6000 cm/s: the paper's ten decades of slipperiness),

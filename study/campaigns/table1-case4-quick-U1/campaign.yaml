@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # Table 1, case 4 (issue 19 item 4): V_c 0.006 cm/s, K_N = K_T = 15 MPa, gamma_N 1.5e7
 # (lambda_SH 6e-4, paper phi_c 0.604, line 147), at U = 1, quick scene, packings compressed
 # with that K_N. gamma_N 1.5e7 lowers the stable timestep about 100-fold (doc/timestep.md):

@@ -1,4 +1,3 @@
-# converted from its campaign.def (the format of the bash runner, removed since)
 # Table 1, case 1 (issue 19 item 4): V_c 0.6 cm/s, K_N = K_T = 0.15 MPa, gamma_N 1.5e5
 # (lambda_SH 6e-2, paper phi_c 0.583, line 147), at U = 1, quick scene; its packings are
 # compressed with that K_N (the runner names them by it). Case 2 is phic-quick-U1-vcsweep's
