@@ -63,7 +63,7 @@ def check(doc, prefix, log):
         fail(f"model {p['model']} / scene {p['scene']}")
     if p["model"] == "CH" and p["Vc"] != math.inf:
         fail("CH run with Vc != inf")
-    f = {k: float(v) for k, v in p.items() if k not in ("model", "scene", "prep", "ended")}
+    f = {k: float(v) for k, v in p.items() if k not in ("model", "pair_style", "scene", "prep", "ended")}
     close(f["phi"] * f["Lx"] * f["Ly"] * f["Z0"], f["N"] * V_MEAN * f["d"]**3, 1e-12,
           "phi*Lx*Ly*Z0 vs N*V_mean")
     close(f["gammadot"], f["U"] / f["Z0"], 1e-12, "gammadot vs U/Z0")
