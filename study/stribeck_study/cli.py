@@ -7,6 +7,8 @@ Commands (paths relative to the repository; ``--top`` is the repository, default
   phi_c table that ``study/scripts/phic-results`` computes;
 - ``claims``: ``study/tables/claims.tsv`` (every rule of rules.md, both conventions);
 - ``figures``: ``study/figures/fig{1,2,4,5,6,7,8}_*.png``;
+- ``findings``: ``study/tables/findings.tsv`` (rule set R2: one row per finding and
+  convention) and the counts of its verdicts;
 - ``report``: the generated parts of ``study/results.md``, between its
   ``<!-- generated: NAME -->`` and ``<!-- end -->`` lines.
 """
@@ -24,7 +26,8 @@ def _studies(top, phic=None):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="stribeck_study", description=__doc__.split("\n")[0])
-    ap.add_argument("command", choices=("phic-verdicts", "claims", "figures", "report"))
+    ap.add_argument("command", choices=("phic-verdicts", "claims", "figures", "report",
+                                          "findings"))
     ap.add_argument("--which", choices=("all", "phic", "rheology"), default="all",
                     help="figures: Figs. 1-2 (phic), 4-8 (rheology) or all")
     ap.add_argument("--top", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
@@ -55,6 +58,13 @@ def main(argv=None):
         fn = {"all": figures.all_figures, "phic": figures.phic_figures,
               "rheology": figures.rheology_figures}[a.which]
         fn(studies[0], os.path.join(st, "figures"))
+        return 0
+    if a.command == "findings":
+        from . import rules_r2
+        rows = rules_r2.judge(studies[0], rules_r2.Ctx(
+            mid=data.load(top, "mid"), paper=studies[1]))
+        rules_r2.write(rows, os.path.join(st, "tables", "findings.tsv"))
+        print("\n".join(rules_r2.summary(rows)))
         return 0
     if a.command == "report":
         from . import report

@@ -25,10 +25,11 @@ def claim_rows(studies, old):
 
 
 def write_claims(rows, path):
+    from .rules_r2 import finding_of     # the R2 finding each row restates (rules.md R2.0)
     with open(path, "w") as fh:
-        fh.write("# " + "\t".join(R.COLUMNS) + "\n")
+        fh.write("# " + "\t".join(R.COLUMNS + ("finding",)) + "\n")
         for r in rows:
-            fh.write("\t".join(c.replace("\t", " ") for c in r.cells()) + "\n")
+            fh.write("\t".join(c.replace("\t", " ") for c in r.cells() + [finding_of(r)]) + "\n")
 
 
 def _phic_paper(model, v, U, contact=(1.5e7, 1.5e5)):
