@@ -1059,22 +1059,40 @@ def _f38(S, conv, ctx, kw):
                 **kw)
 
 
-def _f34_35(fid):
-    def fn(S, conv, ctx, kw):
-        # Q2's verdicts in R1.8b-c's bins and cells: the R1 functions read r["quake"]
-        T = _with_q2(S)
-        r1 = R.r1_8b(T, conv) if fid == "F34" else R.r1_8c(T, conv)
-        r1 = [r for r in r1 if r.role == "primary"]
-        vs = [r.verdict for r in r1]
-        v = DISAGREES if DISAGREES in vs else NOT_REACHED if NOT_REACHED in vs else \
-            AGREES if vs and all(x == AGREES for x in vs) else INCONCLUSIVE
-        if fid == "F35" and r1 and r1[0].verdict != NOT_REACHED:
-            v = r1[0].verdict   # R1.8c's difference test at 2 se; R2 reads 1.645 se below
-            txt = r1[0].ours
-        else:
-            txt = "; ".join(f"U {r.U}: {r.ours}" for r in r1)
-        return _row(fid, conv, v, ours=txt, note="Q2 verdicts in R1.8a.1's bins and cells", **kw)
-    return fn
+def _f34(S, conv, ctx, kw):
+    """As R1.8b per U (0.01 and 1) on Q2's verdicts; agrees when both speeds agree."""
+    r1 = [r for r in R.r1_8b(_with_q2(S), conv) if r.role == "primary"]
+    vs = [r.verdict for r in r1]
+    v = DISAGREES if DISAGREES in vs else NOT_REACHED if NOT_REACHED in vs or not vs else \
+        AGREES if all(x == AGREES for x in vs) else INCONCLUSIVE
+    return _row("F34", conv, v, ours="; ".join(f"U {r.U}: {r.ours} ({r.verdict})" for r in r1),
+                note="Q2 verdicts in R1.8a.1's bins; " + "; ".join(r.note for r in r1), **kw)
+
+
+def _f35(S, conv, ctx, kw):
+    """R1.8c's cell fractions on Q2's verdicts, the differs test with m = 0 at 1.645 se."""
+    T = _with_q2(S)
+    per = {}
+    for u in (0.01, 1.0):
+        allr = R.sh_quake_rows(T, u)
+        per[u] = (allr, [r for r in allr for pc in [R._vc_phic(T, r["Vc"], u, conv)]
+                         if pc is not None and phi_of(r, conv) > pc[0]])
+    common = sorted({r["Vc"] for r in per[0.01][1]} & {r["Vc"] for r in per[1.0][1]})
+    if len(common) < 3:
+        return _row("F35", conv, NOT_REACHED, ours=f"{len(common)} common Vc",
+                    note="needs >= 3 Vc above phi_c at both U = 0.01 and 1", **kw)
+    fr = {}
+    for u, (allr, rs) in per.items():
+        rs = [r for r in rs if r["Vc"] in common]
+        bmap = {id(r): b for r, b in zip(allr, R.phi_bins(allr, conv))}
+        c = R.cells(rs, conv, [bmap[id(r)] for r in rs])
+        fq = sum(c.values()) / len(c)
+        fr[u] = (fq, math.sqrt(fq * (1 - fq) / len(c)), len(c))
+    d, se = fr[0.01][0] - fr[1.0][0], math.hypot(fr[0.01][1], fr[1.0][1])
+    v = AGREES if d > Z90 * se else DISAGREES if -d > Z90 * se else INCONCLUSIVE
+    return _row("F35", conv, v, ours=f"f(0.01) = {fr[0.01][0]:.2f} of {fr[0.01][2]}, f(1) = "
+                f"{fr[1.0][0]:.2f} of {fr[1.0][2]}", err=R.f(se, ".2g"),
+                note=f"Vc {', '.join(f'{x:g}' for x in common)}; Q2 verdicts", **kw)
 
 
 def _with_q2(S):
@@ -1092,7 +1110,7 @@ def _with_q2(S):
     return Study(S.scene, rows, S.phic, S.series, S.campaigns, S.designed)
 
 
-QUAKE_RULES = {"F33": _f33, "F34": _f34_35("F34"), "F35": _f34_35("F35"), "F36": _f36,
+QUAKE_RULES = {"F33": _f33, "F34": _f34, "F35": _f35, "F36": _f36,
                "F38": _f38}
 
 f33 = _q2_finding("F33", "8", 'phi > phi_c "is a necessary condition for the quaking to occur"',

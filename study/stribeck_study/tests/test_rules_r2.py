@@ -275,3 +275,28 @@ def test_finding_of_r1_rows():
     assert Q.finding_of(r1("R1.7f")) == "F32"
     assert Q.finding_of(r1("R1.2j")) == "-"
     assert Q.finding_of(r1("R1.2b", "CH mu0 0.2", "1", N=2000)) == "-"
+
+
+def test_ch_smooth_with_clopper_pearson(monkeypatch):
+    fake_q2(monkeypatch)
+    fixed_phic(monkeypatch, {("CH", 0.2, 0.1, c): ("found", 0.58, 0.002, None)
+                             for c in D.CONVENTIONS})
+
+    def S(n, k):
+        rows = [row("CH", 0.2, 0.1, 0.60, seed=i + 1, I=1e-4) for i in range(n)]
+        return D.Study("quick", rows, [], {r["run"]: i < k for i, r in enumerate(rows)},
+                       ["synthetic"])
+    assert {r.verdict for r in Q.f38(S(30, 0))} == {Q.AGREES}
+    assert {r.verdict for r in Q.f38(S(30, 15))} == {Q.DISAGREES}
+    assert {r.verdict for r in Q.f38(S(3, 0))} == {Q.INCONCLUSIVE}     # too few runs
+
+
+def test_quaking_below_phic(monkeypatch):
+    fake_q2(monkeypatch)
+    fixed_phic(monkeypatch, {("SH", 0.06, 1.0, c): ("found", 0.60, 0.002, None)
+                             for c in D.CONVENTIONS})
+    rows = [row("SH", 0.06, 1.0, phi) for phi in (0.55, 0.62)]
+    S = D.Study("quick", rows, [], {rows[0]["run"]: False, rows[1]["run"]: True}, ["s"])
+    assert {r.verdict for r in Q.f33(S)} == {Q.AGREES}
+    S.series[rows[0]["run"]] = True
+    assert {r.verdict for r in Q.f33(S)} == {Q.DISAGREES}
