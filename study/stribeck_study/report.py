@@ -157,8 +157,69 @@ def convention(ph):
     return out
 
 
+R2_VERDICTS = ("agrees", "disagrees", "inconclusive", "identity", "not-reached", "reported")
+
+
+def _short(v):
+    return {"not-reached": "n-r", "inconclusive": "inconcl."}.get(v, v)
+
+
+def _num(r):
+    if r["ours"] in ("", "-"):
+        return "-"
+    if r["err"] in ("", "-"):
+        return r["ours"]
+    try:
+        float(r["err"])
+    except ValueError:       # a statistic in words (the total drop of a monotonic series)
+        return f"{r['ours']}; {r['err']}"
+    return f"{r['ours']} +- {r['err']}"
+
+
+def findings(rows):
+    """One line per finding of rule set R2: the claim, the paper's value, ours and the
+    verdict in each convention (both are primary)."""
+    by = {}
+    for r in rows:
+        by.setdefault((r["role"], r["finding"]), {})[r["convention"]] = r
+    out = ["| id | fig | the paper's claim (tex line) | paper | ours, inner | verdict, inner "
+           "| ours, centre | verdict, centre |", "|---|---|---|---|---|---|---|---|"]
+    for (role, fid), c in by.items():
+        i, e = c.get("inner"), c.get("centre")
+        r = i or e
+        tag = "" if role == "primary" else f" *({role})*"
+        out.append(f"| {fid} | {r['fig']} | {_esc(r['claim'])} ({r['source']}){tag} | "
+                   f"{_esc(r['paper'])} | {_num(i) if i else '-'} | "
+                   f"**{_short(i['verdict']) if i else '-'}** | {_num(e) if e else '-'} | "
+                   f"**{_short(e['verdict']) if e else '-'}** |")
+    return out
+
+
+def findings_counts(rows):
+    """Findings per verdict, in each convention and in both."""
+    prim = [r for r in rows if r["role"] == "primary"]
+    conv = {c: {r["finding"]: r["verdict"] for r in prim if r["convention"] == c}
+            for c in ("inner", "centre")}
+    both = {f: v for f, v in conv["inner"].items() if conv["centre"].get(f) == v}
+    out = ["| findings (primary) | " + " | ".join(R2_VERDICTS) + " | all |",
+           "|---|" + "---|" * (len(R2_VERDICTS) + 1)]
+    for label, d in (("inner", conv["inner"]), ("centre", conv["centre"]),
+                     ("the same verdict in both", both)):
+        c = Counter(d.values())
+        out.append(f"| {label} | " + " | ".join(str(c.get(v, 0)) for v in R2_VERDICTS) +
+                   f" | {len(d)} |")
+    diff = sorted((f for f in conv["inner"] if conv["centre"].get(f) != conv["inner"][f]),
+                  key=lambda f: int(f[1:]))
+    out += ["", "Verdicts that differ between the conventions: " +
+            (", ".join(f"{f} ({conv['inner'][f]} inner, {conv['centre'][f]} centre)"
+                       for f in diff) if diff else "none") + "."]
+    return out
+
+
 def blocks(tables_dir):
     rows = read_tsv(os.path.join(tables_dir, "claims.tsv"))
+    fpath = os.path.join(tables_dir, "findings.tsv")
+    fr = read_tsv(fpath) if os.path.exists(fpath) else []
     old = read_tsv(os.path.join(tables_dir, f"claims-{OLD_COUNTS_COMMIT}.tsv"))
     ph = read_tsv(os.path.join(tables_dir, "phic.tsv"))
     return {"counts": counts(rows, old), "moved": moved(rows, old),
@@ -166,7 +227,8 @@ def blocks(tables_dir):
             "fig4-5": figure(rows, {"4a", "4b", "5a", "5b"}), "fig6": figure(rows, {"6"}),
             "fig7": figure(rows, {"7", "7a", "7b", "7c", "7b-c"}),
             "fig8": figure(rows, {"8", "8c", "7-8"}), "n2000": n2000(rows), "phic": phic(ph),
-            "convention": convention(ph)}
+            "convention": convention(ph), "findings": findings(fr),
+            "findings-counts": findings_counts(fr)}
 
 
 def rewrite(path, tables_dir):

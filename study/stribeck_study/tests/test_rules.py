@@ -343,3 +343,19 @@ def test_phic_row_takes_the_scan_not_a_shorter_campaign():
     S = study([], [scan, window])
     assert S.phic_row("SH", 0.06, 1, "inner")["campaign"] == "scan"
     assert S.phic_row("SH", 0.6, 1, "inner") is None
+
+
+def test_findings_report_counts_each_convention_and_both():
+    from stribeck_study import report
+    rows = [dict(finding=f, role="primary", convention=c, verdict=v, fig="1", claim="c",
+                 source="1", paper="p", ours="0.6", err="0.003")
+            for f, vi, vc in (("F1", "agrees", "agrees"), ("F2", "agrees", "disagrees"),
+                              ("F10", "not-reached", "not-reached"))
+            for c, v in (("inner", vi), ("centre", vc))]
+    out = report.findings_counts(rows)
+    assert out[2] == "| inner | 2 | 0 | 0 | 0 | 1 | 0 | 3 |"
+    assert out[3] == "| centre | 1 | 1 | 0 | 0 | 1 | 0 | 3 |"
+    assert out[4] == "| the same verdict in both | 1 | 0 | 0 | 0 | 1 | 0 | 2 |"
+    assert out[-1] == "Verdicts that differ between the conventions: F2 (agrees inner, disagrees centre)."
+    table = report.findings(rows)
+    assert len(table) == 2 + 3 and "| F2 | 1 | c (1) | p | 0.6 +- 0.003 | **agrees** |" in table[3]
