@@ -24,13 +24,10 @@ configure: $(BUILD)/CMakeCache.txt
 build: configure
 	cmake --build $(BUILD) -j$(NPROC)
 
-test: build
-	@scripts/install-deps.sh analysis test study
-	ctest --test-dir $(BUILD) --output-on-failure -j$(NPROC) -LE long
-	@grep -h '^SKIP: ' $(BUILD)/Testing/Temporary/LastTest.log 2>/dev/null | sed 's/^/make test: skipped test: /' || true
-	@if [ -d analysis/tests ]; then \
-	  cd analysis && $(PYTHON) -m pytest -q; fi
-	@if [ -f study/pytest.ini ]; then cd study && $(PYTHON) -m pytest -q; fi
+# the same set-up as build, then ctest (all but label long) and pytest; prints the time of
+# each step (apt, build, ctest, pytest) at the end
+test:
+	@scripts/test.sh $(BUILD) $(CMAKE_ARGS)
 
 demo: build
 	@scripts/install-deps.sh analysis

@@ -77,6 +77,7 @@ def main(argv=None):
         return 0
     if a.command == "report":
         from . import report
-        report.rewrite(os.path.join(st, "results.md"), os.path.join(st, "tables"))
+        for f in ("results.md", "results-r1.md"):
+            report.rewrite(os.path.join(st, f), os.path.join(st, "tables"))
         return 0
     return 2
