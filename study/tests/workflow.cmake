@@ -19,7 +19,7 @@ gs_workflow_error(missing_key "missing key 'seeds'"
   "scene: quick\nphi: [0.6]\nU: [1]\nstrain_transient: 0\nstrain_sample: 1\n${_wf_a}")
 gs_workflow_error(unknown_key ":3: unknown key 'speed'" "scene: quick\nphi: [0.6]\nspeed: 1\n")
 string(REPLACE "quick" "big" _wf_bad_scene "${_wf_ok}")
-gs_workflow_error(bad_scene "scene big: must be quick or paper" "${_wf_bad_scene}${_wf_a}")
+gs_workflow_error(bad_scene "scene big: must be quick or mid or paper" "${_wf_bad_scene}${_wf_a}")
 gs_workflow_error(bad_range "phi range '0.6:x:0.01': want A:B:STEP"
   "${_wf_ok}materials:\n  a: {model: ch, mu0: 0.2, phi: [\"0.6:x:0.01\"]}\n")
 gs_workflow_error(vc_for_ch "material a: Vc is for model sh only"
