@@ -39,6 +39,15 @@ def _scene(S):
 
 # ---- Figs. 1-2 ---------------------------------------------------------------------------------
 
+def paper_phic(model, v):
+    """The paper's phi_c of a material: its pair's value (Figs. 4-5 captions), else Fig. 2a's
+    CH value (line 143), else None (the paper marks the others without printing a number)."""
+    for p in P.PAIRS:
+        if (model == "CH" and math.isclose(v, p.mu0)) or (model == "SH" and math.isclose(v, p.vc)):
+            return p.phic
+    return P.CH_FIG2A.get(v) if model == "CH" else None
+
+
 def fig1(S, path):
     """The paper's nine xi_Z panels (caption, line 122); where our scan is at another speed,
     ours at the nearest speed, and the title says so."""
@@ -65,8 +74,17 @@ def fig1(S, path):
         st = R.phic_state(S, model, v, uu, CONV)
         if st[0] == "found":
             ax.axvline(st[1], color="k", ls="--", lw=1,
-                       label=rf"$\phi_c$ = {st[1]:.4f} ± {st[2]:.4f}")
-            ax.legend()
+                       label=rf"ours: $\phi_c$ = {st[1]:.4f} ± {st[2]:.4f}")
+        else:
+            ax.text(0.02, 0.97, "ours: no significant peak", transform=ax.transAxes,
+                    va="top", fontsize=7)
+        pv = paper_phic(model, v)
+        if pv is not None:
+            ax.axvspan(pv.value - pv.se, pv.value + pv.se, color="0.8", lw=0)
+            ax.axvline(pv.value, color="0.4", ls=":", lw=1.2,
+                       label=rf"paper: $\phi_c$ = {pv.text()} (line {pv.line})")
+        if st[0] == "found" or pv is not None:
+            ax.legend(fontsize=7)
         at = f"U = {uu:g}" if uu == u else f"ours at U = {uu:g}; paper's U = {u:g}: not-reached"
         ax.set(title=f"{name}, {at}\n{_scene(S)}", xlabel=PL.L_PHI, ylabel=PL.L_XI)
     return _save(fig, path)
@@ -122,9 +140,11 @@ def _collapse_panel(ax, S, p):
             if not pts:
                 continue
             Sx = np.array([q["sigma_star"] for q in pts]) / abs(pts[0]["phi"] - pc)
+            Se = np.array([q["sigma_se"] for q in pts]) / abs(pts[0]["phi"] - pc)
             Gx = np.array([q["gdot_star"] for q in pts]) / abs(pts[0]["phi"] - pc) ** (4 / 3)
-            ax.plot(Gx, Sx, label=f"{model}, {lab}: phi {pts[0]['phi']:.4f}, "
-                    f"U = {R.speeds_text(q['U'] for q in pts)}", **_sym(model, lab))
+            ax.errorbar(Gx, Sx, yerr=Se, capsize=2, elinewidth=0.8,
+                        label=f"{model}, {lab}: phi {pts[0]['phi']:.4f}, "
+                        f"U = {R.speeds_text(q['U'] for q in pts)}", **_sym(model, lab))
             if model == "CH" and lab == "A":
                 allg = (Gx, Sx)
     fits = [r for r in R.r1_4a(S, CONV) if p.name in r.claim]
@@ -140,7 +160,8 @@ def _collapse_panel(ax, S, p):
     ax.set(xscale="log", yscale="log", xlabel=r"$\dot\gamma^* |\phi-\phi_c|^{-4/3}$ (–)",
            ylabel=r"$\sigma^*_{zz} |\phi-\phi_c|^{-1}$ (–)",
            title=f"pair {p.name}: CH µ0 = {p.mu0:g} / SH Vc = {p.vc:g}, "
-                 rf"$\phi_c$ = {pc:.4f}" + f"\ntwo-phi design; {_scene(S)}")
+                 rf"$\phi_c$ = {pc:.4f} (paper {p.phic.text()})" +
+                 f"\ntwo-phi design; {_scene(S)}")
     ax.legend(fontsize=6)
 
 
@@ -182,6 +203,13 @@ def fig6(S, path):
     row = R.r1_6b(S, CONV)[0]
     ax.text(0.02, 0.97, f"R1.6b: {row.verdict} (ours {row.ours})", transform=ax.transAxes,
             va="top", fontsize=7)
+    # the paper's plateau sits at the lowest I it shows (Fig. 7's points, I ~ 1e-5): the axis
+    # reaches down there, so that where our runs stop is seen
+    lo, hi = ax.get_xlim()
+    ax.set_xlim(min(lo, 1e-6), hi)
+    ax.axvspan(1e-6, 1e-4, color="0.9", lw=0, label="paper's low-I decade: no run of ours"
+               if all(r["I"] > 1e-4 for r in R.window_rows(S, P.PAIR["0.630"], P.WINDOW_0630, CONV))
+               else "paper's low-I decade")
     ax.legend(loc="lower right")
     return _save(fig, path)
 
