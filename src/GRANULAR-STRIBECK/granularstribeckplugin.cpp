@@ -15,6 +15,8 @@
 #include "compute_stress_wall.h"
 #include "fix_dt_check.h"
 #include "fix_restart_exact.h"
+#include "fix_wall_gran_region_stribeck.h"
+#include "fix_wall_gran_stribeck.h"
 #include "pair_gran_hertz_history_stribeck.h"
 #include "pair_gran_hertz_history_stribeck_opt.h"
 #include "pair_granular_stribeck.h"
@@ -57,6 +59,39 @@ static Pair *pair_granular_stribeck_creator(LAMMPS *lmp)
                   "LAMMPS",
                   GS_GRANULAR_MODEL_RELEASE, LAMMPS_VERSION);
   return nullptr;
+}
+#endif
+
+#if GS_HAVE_GRANULAR_MODEL
+static Fix *fix_wall_gran_stribeck_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixWallGranStribeck(lmp, argc, argv);
+}
+
+static Fix *fix_wall_gran_region_stribeck_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixWallGranRegionStribeck(lmp, argc, argv);
+}
+#else
+// fix wall/gran of this LAMMPS has no GranularModel to cap: the names answer with an ERROR
+static Fix *wall_needs_newer(LAMMPS *lmp, char **argv)
+{
+  lmp->error->all(FLERR,
+                  "Fix style {} requires LAMMPS {} or newer (fix wall/gran with "
+                  "GranularModel); this LAMMPS is {}: rebuild the plugin against a newer "
+                  "LAMMPS",
+                  argv[2], GS_GRANULAR_MODEL_RELEASE, LAMMPS_VERSION);
+  return nullptr;
+}
+
+static Fix *fix_wall_gran_stribeck_creator(LAMMPS *lmp, int, char **argv)
+{
+  return wall_needs_newer(lmp, argv);
+}
+
+static Fix *fix_wall_gran_region_stribeck_creator(LAMMPS *lmp, int, char **argv)
+{
+  return wall_needs_newer(lmp, argv);
 }
 #endif
 
@@ -169,5 +204,27 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "restart/exact";
   plugin.info = "restart files a run continues from digit for digit v0.1";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_restart_exact_creator;
+  (*register_plugin)(&plugin, lmp);
+
+#if GS_HAVE_GRANULAR_MODEL
+  plugin.info = "fix wall/gran with Stribeck (speed-weakening) tangential caps v0.1";
+#else
+  utils::logmesg((LAMMPS *) lmp,
+                 "GRANULAR-STRIBECK: fix styles wall/gran/stribeck and wall/gran/region/stribeck "
+                 "are not available: they require LAMMPS {} or newer (fix wall/gran with "
+                 "GranularModel), this LAMMPS is {}\n",
+                 GS_GRANULAR_MODEL_RELEASE, LAMMPS_VERSION);
+  plugin.info = "not available: requires LAMMPS " GS_GRANULAR_MODEL_RELEASE " or newer";
+#endif
+  plugin.style = "fix";
+  plugin.name = "wall/gran/stribeck";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_wall_gran_stribeck_creator;
+  (*register_plugin)(&plugin, lmp);
+
+#if GS_HAVE_GRANULAR_MODEL
+  plugin.info = "fix wall/gran/region with Stribeck (speed-weakening) tangential caps v0.1";
+#endif
+  plugin.name = "wall/gran/region/stribeck";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_wall_gran_region_stribeck_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -15,8 +15,8 @@
 
    instead of mu * Fncrit.  compute() and single() are pair granular's own: stock's
    tangential sub-model of each model is replaced by the same class with calculate_forces()
-   wrapped (set mu to stribeck_mu(mu0, vc, vrel), the stock calculation, mu back to mu0).
-   vrel is GranularModel::vrel, computed before the tangential model is called.  Where vc
+   wrapped (set mu to stribeck_mu(mu0, vc, vrel), the stock calculation, mu back to mu0;
+   granular_stribeck_tangential.cpp, shared with the wall fixes).  vrel is GranularModel::vrel, computed before the tangential model is called.  Where vc
    is inf (the default) the stock sub-model is kept: stock pair granular's own code; at any
    finite vc above every sliding speed stribeck_mu returns mu0 itself, again stock's
    numbers digit for digit.
@@ -31,79 +31,21 @@
 #include "error.h"
 #include "gran_sub_mod_tangential.h"
 #include "granular_model.h"
-#include "stribeck_friction.h"
+#include "granular_stribeck_tangential.h"
 
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <vector>
 
 using namespace LAMMPS_NS;
 using namespace Granular_NS;
-using GranularStribeck::stribeck_mu;
+using GranularStribeck::vc_of;
 
 static constexpr char STYLE[] = "granular/stribeck";
-static constexpr char SUPPORTED[] =
-    "linear_history, mindlin, mindlin/force, mindlin_rescale, mindlin_rescale/force";
-static constexpr double INF = std::numeric_limits<double>::infinity();
+static const char *const SUPPORTED = GranularStribeck::GRANULAR_CAPPED;
+static constexpr double INF = GranularStribeck::VC_INF;
 
 namespace {
-
-// what every capped tangential sub-model adds: its vc and the mu of its coefficients
-
-struct StribeckCap {
-  double vc = INF;
-  double mu0 = 0.0;
-};
-
-// a stock tangential sub-model whose cap takes the Stribeck mu of the contact
-
-template <class Tangential> class Capped : public Tangential, public StribeckCap {
- public:
-  Capped(GranularModel *gm, LAMMPS *lmp) : Tangential(gm, lmp) {}
-
-  void coeffs_to_local() override
-  {
-    Tangential::coeffs_to_local();
-    mu0 = this->mu;
-  }
-
-  void calculate_forces() override
-  {
-    this->mu = stribeck_mu(mu0, vc, this->gm->vrel);
-    Tangential::calculate_forces();
-    this->mu = mu0;    // get_mu() (twisting marshall) reads mu0, as in stock
-  }
-};
-
-GranSubModTangential *new_capped(const std::string &name, GranularModel *gm, LAMMPS *lmp)
-{
-  if (name == "linear_history") return new Capped<GranSubModTangentialLinearHistory>(gm, lmp);
-  if (name == "mindlin") return new Capped<GranSubModTangentialMindlin>(gm, lmp);
-  if (name == "mindlin/force") return new Capped<GranSubModTangentialMindlinForce>(gm, lmp);
-  if (name == "mindlin_rescale") return new Capped<GranSubModTangentialMindlinRescale>(gm, lmp);
-  if (name == "mindlin_rescale/force")
-    return new Capped<GranSubModTangentialMindlinRescaleForce>(gm, lmp);
-  return nullptr;
-}
-
-bool supported(const std::string &name)
-{
-  return name == "linear_history" || name == "mindlin" || name == "mindlin/force" ||
-      name == "mindlin_rescale" || name == "mindlin_rescale/force";
-}
-
-StribeckCap *cap_of(GranularModel *model)
-{
-  return dynamic_cast<StribeckCap *>(model->tangential_model);
-}
-
-// vc of a model: that of its cap, inf where the tangential model is stock's
-double vc_of(GranularModel *model)
-{
-  StribeckCap *cap = cap_of(model);
-  return cap ? cap->vc : INF;
-}
 
 // mixing: the geometric mean, as pair granular mixes the tangential coefficients (mu among
 // them); a frictionless-while-sliding type (vc = 0) makes the pair so
@@ -163,7 +105,7 @@ void PairGranularStribeck::coeff(int narg, char **arg)
   GranularModel *model = models_list[types_indices[ilo][MAX(jlo, ilo)]];
 
   const std::string &name = model->tangential_model->name;
-  if (supported(name)) {
+  if (GranularStribeck::granular_capped(name)) {
     if (vc < INF) cap_tangential(model, vc);
   } else if (vc_given)
     error->all(FLERR,
@@ -184,7 +126,8 @@ double PairGranularStribeck::init_one(int i, int j)
     GranularModel *model = models_list[types_indices[i][j]];
     const double vc =
         mix_vc(vc_of(models_list[types_indices[i][i]]), vc_of(models_list[types_indices[j][j]]));
-    if (supported(model->tangential_model->name) && vc < INF) cap_tangential(model, vc);
+    if (GranularStribeck::granular_capped(model->tangential_model->name) && vc < INF)
+      cap_tangential(model, vc);
   }
   return cutoff;
 }
@@ -198,9 +141,8 @@ void PairGranularStribeck::write_restart(FILE *fp)
 {
   PairGranular::write_restart(fp);
   for (int n = 0; n < nmodels; n++) {
-    StribeckCap *cap = cap_of(models_list[n]);
-    int capped = cap ? 1 : 0;
-    double vc = cap ? cap->vc : INF;
+    int capped = GranularStribeck::is_capped(models_list[n]) ? 1 : 0;
+    double vc = vc_of(models_list[n]);
     fwrite(&capped, sizeof(int), 1, fp);
     fwrite(&vc, sizeof(double), 1, fp);
   }
@@ -225,34 +167,15 @@ void PairGranularStribeck::read_restart(FILE *fp)
 }
 
 /* ----------------------------------------------------------------------
-   replace the stock tangential sub-model of a model by its capped twin: same class, same
-   name, coefficients, history slots and svector slots (a capped one: set its vc)
+   replace the stock tangential sub-model of a model by its capped twin (the package's one
+   machinery, granular_stribeck_tangential.cpp), or set the vc of the twin already there
 ------------------------------------------------------------------------- */
 
 void PairGranularStribeck::cap_tangential(GranularModel *model, double vc)
 {
-  GranSubModTangential *stock = model->tangential_model;
-  if (StribeckCap *cap = cap_of(model)) {
-    cap->vc = vc;
-    return;
-  }
-  GranSubModTangential *capped = new_capped(stock->name, model, lmp);
-  if (!capped)
+  if (!GranularStribeck::cap_tangential(lmp, model, vc))
     error->all(FLERR, "Pair {} cannot cap tangential model {} (supported: {})", STYLE,
-               stock->name, SUPPORTED);
-
-  capped->name = stock->name;
-  capped->allocate_coeffs();
-  for (int k = 0; k < stock->num_coeffs; k++) capped->coeffs[k] = stock->coeffs[k];
-  capped->coeffs_to_local();
-  capped->history_index = stock->history_index;
-  capped->index_svector = stock->index_svector;
-  capped->init();
-  dynamic_cast<StribeckCap *>(capped)->vc = vc;
-
-  model->sub_models[TANGENTIAL] = capped;
-  model->tangential_model = capped;
-  delete stock;
+               model->tangential_model->name, SUPPORTED);
 }
 
 #endif    // GS_HAVE_GRANULAR_MODEL
