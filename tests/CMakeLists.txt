@@ -143,6 +143,9 @@ set_tests_properties(pair_opt_np1 pair_opt_np2 restart_roundtrip_opt_np1 restart
 # pair granular/stribeck (issue 22)
 include(${CMAKE_CURRENT_SOURCE_DIR}/granular.cmake)
 
+# fix wall/gran/stribeck and wall/gran/region/stribeck (after granular.cmake: its version)
+include(${CMAKE_CURRENT_SOURCE_DIR}/walls.cmake)
+
 # the study's tests (study/tests: its Snakemake workflow), where the study is there; the
 # package's tests do not need it
 if(EXISTS ${PROJECT_SOURCE_DIR}/study/tests/CMakeLists.txt)
