@@ -199,7 +199,7 @@ TEST_P(WallCap, StockAtInf)
     auto s = gather_atoms(lmp);
     if (v == "stock") {
       ref = s;
-      EXPECT_NE(ref.torque[0], 0.0) << "no friction in the scene";
+      EXPECT_NE(ref.omega[0], 0.0) << "no friction in the scene";
     } else {
       SCOPED_TRACE(std::string(m.name) + " " + variant);
       expect_same_atoms(ref, s);
