@@ -27,6 +27,7 @@ struct WallModel {
   const char *name;
   const char *args;    // the wall model (before vc)
   double fn;           // its normal force at overlap DELTA
+  bool steady;         // |F_t| stays at the cap while sliding (not the classic models)
 };
 
 static void PrintTo(const WallModel &m, std::ostream *os)
@@ -37,14 +38,14 @@ static void PrintTo(const WallModel &m, std::ostream *os)
 // k 1e5 everywhere; gamman 50 with dampflag 0 (no tangential damping, no normal velocity)
 static const double HERTZ_FN = 1e5 * std::sqrt(REFF * DELTA) * DELTA;
 static const WallModel models[] = {
-    {"hooke_history", "hooke/history 1e5 NULL 50 NULL 0.5 0", 1e5 * DELTA},
-    {"hertz_history", "hertz/history 1e5 NULL 50 NULL 0.5 0", HERTZ_FN},
-    {"linear_history", "granular hertz 1e5 0 tangential linear_history 1e5 0 0.5", HERTZ_FN},
-    {"mindlin", "granular hertz 1e5 0 tangential mindlin 1e5 0 0.5", HERTZ_FN},
-    {"mindlin_force", "granular hertz 1e5 0 tangential mindlin/force 1e5 0 0.5", HERTZ_FN},
-    {"mindlin_rescale", "granular hertz 1e5 0 tangential mindlin_rescale 1e5 0 0.5", HERTZ_FN},
+    {"hooke_history", "hooke/history 1e5 NULL 50 NULL 0.5 0", 1e5 * DELTA, false},
+    {"hertz_history", "hertz/history 1e5 NULL 50 NULL 0.5 0", HERTZ_FN, false},
+    {"linear_history", "granular hertz 1e5 0 tangential linear_history 1e5 0 0.5", HERTZ_FN, true},
+    {"mindlin", "granular hertz 1e5 0 tangential mindlin 1e5 0 0.5", HERTZ_FN, true},
+    {"mindlin_force", "granular hertz 1e5 0 tangential mindlin/force 1e5 0 0.5", HERTZ_FN, true},
+    {"mindlin_rescale", "granular hertz 1e5 0 tangential mindlin_rescale 1e5 0 0.5", HERTZ_FN, true},
     {"mindlin_rescale_force", "granular hertz 1e5 0 tangential mindlin_rescale/force 1e5 0 0.5",
-     HERTZ_FN},
+     HERTZ_FN, true},
 };
 static constexpr double MU0 = 0.5;
 
@@ -97,17 +98,32 @@ static void load(LammpsRun &lmp)
       throw LammpsError(std::string("the plugin did not register fix style ") + style);
 }
 
-// the wall forces on both spheres: from the atoms and from the fix's contacts output
+// the wall forces on both spheres: from the atoms and from the fix's contacts output, at
+// the end of the run and the largest |F_t| of the run
 struct WallForces {
-  double ft1, ft2;                  // x forces on sphere 1, 2 (the tangential force)
-  double fn1, fn2;                  // z forces (the normal force)
+  double ft1, ft2;                      // x forces on sphere 1, 2 (the tangential force)
+  double fn1, fn2;                      // z forces (the normal force)
   double contacts_min, contacts_max;    // column 2 (x force) of the contacts output
-  double ncontact;                  // sum of column 1 (1 for a contact)
+  double ncontact;                      // sum of column 1 (1 for a contact)
+  double max1, max2;                    // largest |F_t| of the run, from the atoms
+  double cmax1, cmax2;                  // the same from the contacts output
 };
 
-static WallForces measure(LammpsRun &lmp, int steps = 300)
+static WallForces measure(LammpsRun &lmp, int steps = 1000)
 {
-  lmp.command("compute cmin all reduce min f_w[2]\n"
+  lmp.command("group s1 id 1\n"
+              "group s2 id 2\n"
+              "variable a1 equal abs(fx[1])\n"
+              "variable a2 equal abs(fx[2])\n"
+              "variable ac atom abs(f_w[2])\n"
+              "compute c1 s1 reduce max v_ac\n"
+              "compute c2 s2 reduce max v_ac\n"
+              "fix history all vector 1 v_a1 v_a2 c_c1 c_c2\n"
+              "variable max1 equal max(f_history[1])\n"
+              "variable max2 equal max(f_history[2])\n"
+              "variable cmax1 equal max(f_history[3])\n"
+              "variable cmax2 equal max(f_history[4])\n"
+              "compute cmin all reduce min f_w[2]\n"
               "compute cmax all reduce max f_w[2]\n"
               "compute ncon all reduce sum f_w[1]\n"
               "thermo_style custom step c_cmin c_cmax c_ncon\n"
@@ -116,6 +132,12 @@ static WallForces measure(LammpsRun &lmp, int steps = 300)
   auto scalar = [&](const char *id) {
     return *(double *) lammps_extract_compute(lmp.handle, id, LMP_STYLE_GLOBAL,
                                               LMP_TYPE_SCALAR);
+  };
+  auto variable = [&](const char *name) {
+    auto *p = (double *) lammps_extract_variable(lmp.handle, name, nullptr);
+    double v = *p;
+    lammps_free(p);
+    return v;
   };
   WallForces w{};
   auto f = lmp.gather3("f");
@@ -126,6 +148,10 @@ static WallForces measure(LammpsRun &lmp, int steps = 300)
   w.contacts_min = scalar("cmin");
   w.contacts_max = scalar("cmax");
   w.ncontact = scalar("ncon");
+  w.max1 = variable("max1");
+  w.max2 = variable("max2");
+  w.cmax1 = variable("cmax1");
+  w.cmax2 = variable("cmax2");
   return w;
 }
 
@@ -134,18 +160,30 @@ static double cap(double fn, double vc, double vt)
   return MU0 * std::min(1.0, vc / vt) * fn;
 }
 
-// ft1, ft2 expected (signed); |F_t| to 1e-12 F_N, from the atoms and the contacts output
-static void expect_forces(const WallForces &w, double fn, double ft1, double ft2,
-                          const std::string &what)
+// the caps of spheres 1 and 2 (|F_t|, to 1e-12 F_N), from the atoms and the contacts output:
+// the largest |F_t| of the run is the cap (the spring passed it, the model rescaled); with
+// `steady`, the force at the end is the cap too, against the sliding (sign s1, s2).  The
+// classic models (define_classic_model) rescale the history after a slip without the
+// contact radius their force has, so their force falls back below the cap after each slip
+// and grows to it again: stock's behaviour, the cap is reached at each slip, never passed
+static void expect_forces(const WallForces &w, double fn, double cap1, double cap2,
+                          bool steady, const std::string &what, double s1 = -1.0,
+                          double s2 = -1.0)
 {
   const double tol = 1e-12 * fn;
   EXPECT_NEAR(w.fn1, fn, 1e-9 * fn) << what << ": sphere 1's normal force";
   EXPECT_NEAR(w.fn2, fn, 1e-9 * fn) << what << ": sphere 2's normal force";
-  EXPECT_NEAR(w.ft1, ft1, tol) << what << ": sphere 1";
-  EXPECT_NEAR(w.ft2, ft2, tol) << what << ": sphere 2";
-  EXPECT_NEAR(w.contacts_min, std::min(ft1, ft2), tol) << what << ": contacts output";
-  EXPECT_NEAR(w.contacts_max, std::max(ft1, ft2), tol) << what << ": contacts output";
+  EXPECT_NEAR(w.max1, cap1, tol) << what << ": sphere 1, largest |F_t|";
+  EXPECT_NEAR(w.max2, cap2, tol) << what << ": sphere 2, largest |F_t|";
+  EXPECT_NEAR(w.cmax1, cap1, tol) << what << ": sphere 1, largest |F_t| of the contacts output";
+  EXPECT_NEAR(w.cmax2, cap2, tol) << what << ": sphere 2, largest |F_t| of the contacts output";
   EXPECT_EQ(w.ncontact, 2.0) << what << ": contacts output";
+  if (steady) {
+    EXPECT_NEAR(w.ft1, s1 * cap1, tol) << what << ": sphere 1 at the end";
+    EXPECT_NEAR(w.ft2, s2 * cap2, tol) << what << ": sphere 2 at the end";
+    EXPECT_NEAR(w.contacts_min, std::min(s1 * cap1, s2 * cap2), tol) << what << ": contacts";
+    EXPECT_NEAR(w.contacts_max, std::max(s1 * cap1, s2 * cap2), tol) << what << ": contacts";
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -170,11 +208,11 @@ TEST_P(WallCap, ContactByContact)
     lmp.command(wall_fix(wall, true, m, k.vc));
     auto w = measure(lmp);
     // friction opposes the sliding (+x)
-    expect_forces(w, m.fn, -cap(m.fn, k.vc, vA), -cap(m.fn, k.vc, vB),
+    expect_forces(w, m.fn, cap(m.fn, k.vc, vA), cap(m.fn, k.vc, vB), m.steady,
                   std::string(m.name) + (wall == FLAT ? " zplane, " : " region, ") + k.what);
     if (k.vc == 0.0) {
-      EXPECT_EQ(w.ft1, 0.0);
-      EXPECT_EQ(w.ft2, 0.0);
+      EXPECT_EQ(w.max1, 0.0);
+      EXPECT_EQ(w.max2, 0.0);
     }
   }
 }
@@ -232,8 +270,11 @@ TEST(WallStribeckMotion, ShearedWall)
   setup_scene(lmp, 0.0, vB);
   load(lmp);
   lmp.command(wall_fix(FLAT, true, m, vc, " shear x 2.0"));
-  auto w = measure(lmp, 600);
-  expect_forces(w, m.fn, cap(m.fn, vc, vw), -cap(m.fn, vc, vB - vw), "sheared wall");
+  auto w = measure(lmp);
+  expect_forces(w, m.fn, cap(m.fn, vc, vw), cap(m.fn, vc, vB - vw), m.steady, "sheared wall");
+  // the cap is the one of the wall contact's speed: with the sphere's speeds (0 and vB) it
+  // would be mu0 F_n for sphere 1
+  EXPECT_LT(w.max1, MU0 * m.fn * 0.9);
 }
 
 /* ----------------------------------------------------------------------
@@ -248,20 +289,21 @@ TEST(WallStribeckParse, VcPlacement)
     Wall wall;
     const char *fix;
     double fn;
+    bool steady;
   };
   const std::string r = "region floor", z = "zplane 0 NULL";
   for (Case k : {
            Case{FLAT, "hertz/history 1e5 NULL 50 NULL 0.5 0 limit_damping vc 1 zplane 0 NULL",
-                HERTZ_FN},
+                HERTZ_FN, false},
            Case{FLAT, "hertz/history 1e5 NULL 50 NULL 0.5 0 vc 1 limit_damping zplane 0 NULL",
-                HERTZ_FN},
+                HERTZ_FN, false},
            Case{FLAT, "granular hertz 1e5 0 vc 1 tangential mindlin 1e5 0 0.5 zplane 0 NULL",
-                HERTZ_FN},
+                HERTZ_FN, true},
            Case{FLAT,
                 "granular hertz 1e5 0 tangential mindlin 1e5 0 0.5 vc 1 damping "
                 "viscoelastic zplane 0 NULL",
-                HERTZ_FN},
-           Case{REGION, "hooke/history 1e5 NULL 50 NULL 0.5 0 vc 1 region vc", 1e5 * DELTA},
+                HERTZ_FN, true},
+           Case{REGION, "hooke/history 1e5 NULL 50 NULL 0.5 0 vc 1 region vc", 1e5 * DELTA, false},
        }) {
     LammpsRun lmp;
     setup_scene(lmp, vA, vB);
@@ -270,7 +312,7 @@ TEST(WallStribeckParse, VcPlacement)
     lmp.command("region vc plane 5 5 0 0 0 1 side in\nfix w all " + style + " " + k.fix +
                 " contacts");
     auto w = measure(lmp);
-    expect_forces(w, k.fn, -cap(k.fn, vc, vA), -cap(k.fn, vc, vB), k.fix);
+    expect_forces(w, k.fn, cap(k.fn, vc, vA), cap(k.fn, vc, vB), k.steady, k.fix);
   }
 }
 
@@ -314,7 +356,7 @@ TEST(WallStribeckRestart, HistoryKept)
       load(lmp);
       lmp.command(wall_fix(wall, true, m, vc));
       auto w = measure(lmp);
-      expect_forces(w, m.fn, -cap(m.fn, vc, vA), -cap(m.fn, vc, vB), "before the restart");
+      expect_forces(w, m.fn, cap(m.fn, vc, vA), cap(m.fn, vc, vB), true, "before the restart");
       lmp.command("write_restart " + file);
     }
     LammpsRun lmp;
@@ -324,7 +366,7 @@ TEST(WallStribeckRestart, HistoryKept)
                 wall_fix(wall, true, m, vc));
     // one step: a history restarted at zero would give a force far below the cap
     auto w = measure(lmp, 1);
-    expect_forces(w, m.fn, -cap(m.fn, vc, vA), -cap(m.fn, vc, vB),
+    expect_forces(w, m.fn, cap(m.fn, vc, vA), cap(m.fn, vc, vB), true,
                   wall == FLAT ? "after the restart, zplane" : "after the restart, region");
   }
   if (me == 0) std::remove(file.c_str());

@@ -92,29 +92,42 @@ WallArgs::WallArgs(LAMMPS *lmp, int narg, char **arg) : vc(VC_INF), vc_given(0),
                  style, arg[iwall]);
     args.push_back(arg[iarg]);
   }
+
+  // vc on a model without a capped twin: said here, before stock's constructor, since an
+  // error after it would unwind a fix that is not registered with Atom's callbacks yet
+  if (!vc_given) return;
+  if (classic) {
+    // define_classic_model(): hooke's tangential model is linear_nohistory
+    if (model_name == "hooke")
+      error->all(FLERR,
+                 "Illegal fix {} vc: wall model hooke has no speed-dependent cap (its "
+                 "tangential force, linear_nohistory, keeps no shear history); use "
+                 "hooke/history or hertz/history",
+                 style);
+  } else {
+    // the tangential model stock will build: the name after the last tangential keyword
+    std::string tangential;
+    for (int i = 5; i + 1 < iwall; i++)
+      if (strcmp(arg[i], "tangential") == 0) tangential = arg[i + 1];
+    if (!tangential.empty() && !granular_capped(tangential))
+      error->all(FLERR,
+                 "Illegal fix {} vc: tangential model {} has no speed-dependent cap "
+                 "(supported: {})",
+                 style, tangential, GRANULAR_CAPPED);
+  }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   after stock's constructor: the model is the one WallArgs checked (hooke/history,
+   hertz/history, or granular with a capped tangential model)
+------------------------------------------------------------------------- */
 
 void GranularStribeck::cap_wall_model(LAMMPS *lmp, GranularModel *model, const WallArgs &a,
                                       const char *style)
 {
-  if (!a.vc_given) return;
-  const std::string &name = model->tangential_model->name;
-  if (a.classic) {
-    if (!classic_capped(name))
-      lmp->error->all(FLERR,
-                      "Illegal fix {} vc: wall model {} has no speed-dependent cap (its "
-                      "tangential force, {}, keeps no shear history); use hooke/history or "
-                      "hertz/history",
-                      style, a.model_name, name);
-  } else if (!granular_capped(name))
-    lmp->error->all(FLERR,
-                    "Illegal fix {} vc: tangential model {} has no speed-dependent cap "
-                    "(supported: {})",
-                    style, name, GRANULAR_CAPPED);
-
-  if (a.vc < VC_INF) cap_tangential(lmp, model, a.vc);
+  if (a.vc_given && a.vc < VC_INF && !cap_tangential(lmp, model, a.vc))
+    lmp->error->one(FLERR, "Fix {} cannot cap tangential model {}", style,
+                    model->tangential_model->name);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -82,11 +82,6 @@ bool GranularStribeck::granular_capped(const std::string &name)
       name == "mindlin_rescale" || name == "mindlin_rescale/force";
 }
 
-bool GranularStribeck::classic_capped(const std::string &name)
-{
-  return name == "linear_history_classic" || name == "mindlin_classic";
-}
-
 bool GranularStribeck::is_capped(GranularModel *model)
 {
   return cap_of(model) != nullptr;

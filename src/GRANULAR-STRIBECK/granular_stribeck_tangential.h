@@ -32,13 +32,11 @@ namespace GranularStribeck {
   // a tangential model of pair granular with a capped twin (GRANULAR_CAPPED)
   bool granular_capped(const std::string &name);
 
-  // a tangential model of the classic wall models with a capped twin: those of
-  // hooke/history (linear_history_classic) and hertz/history (mindlin_classic)
-  bool classic_capped(const std::string &name);
-
   // replace the stock tangential sub-model of `model` by its capped twin with this vc (same
   // class, coefficients, history and svector slots), or set the vc of the twin already
-  // there; false where `model`'s tangential model has no twin
+  // there; false where `model`'s tangential model has no twin.  Twins: GRANULAR_CAPPED and
+  // the tangential models of the classic wall models hooke/history (linear_history_classic)
+  // and hertz/history (mindlin_classic)
   bool cap_tangential(LAMMPS *lmp, Granular_NS::GranularModel *model, double vc);
 
   // whether the tangential model of `model` is a capped twin, and its vc (inf where not)
