@@ -8,10 +8,10 @@
 set(_gs_walls_examples ${LAMMPS_SOURCE_DIR}/../examples)
 # LAMMPS' examples with the wall fixes, and the longest run each keeps (steps)
 set(_gs_walls_dropins
-  granular/in.pour.flatwall 2000
+  granular/in.pour.flatwall 3000
   granular/in.pour.drum 600
-  granregion/in.granregion.box 2000
-  pour/in.pour 2000)
+  granregion/in.granregion.box 5000
+  pour/in.pour 6000)
 
 if(LAMMPS_VERSION_NUMBER LESS _gs_gm_version)
   # fix wall/gran without GranularModel: the fixes are left out; the plugin says so at
@@ -39,8 +39,7 @@ add_dependencies(test_wall_stribeck granularstribeckplugin)
 
 add_test(NAME walls_stribeck_np1 COMMAND test_wall_stribeck)
 add_test(NAME walls_stribeck_np2
-  COMMAND ${MPIEXEC_PROGRAM} -np 2 $<TARGET_FILE:test_wall_stribeck>
-          --gtest_filter=*StockAtInf*:*Restart*:*Errors*)
+  COMMAND ${MPIEXEC_PROGRAM} -np 2 $<TARGET_FILE:test_wall_stribeck>)
 set_tests_properties(walls_stribeck_np1 walls_stribeck_np2 PROPERTIES ENVIRONMENT "${MPI_ENV}")
 
 foreach(combo hertz hooke granular)
