@@ -16,7 +16,7 @@ cp "$deck" in.stribeck
 echo "write_dump all custom final.dump id x y z vx vy vz fx fy fz tqx tqy tqz modify sort id format float %.17g" \
   >> in.stribeck
 sed -e 's#^pair_style      granular/stribeck#pair_style      granular#' -e 's#vc ${vc} ##' \
-  -e 's#wall/gran/region/stribeck#wall/gran/region#' in.stribeck > in.stock
+  -e 's#^\(fix .*\)wall/gran/region/stribeck#\1wall/gran/region#' in.stribeck > in.stock
 [ "$(diff in.stribeck in.stock | grep -c '^>')" -eq 4 ] || fail "the decks differ in other than 4 lines"
 for v in stribeck:inf stock:inf stribeck:0.05; do
   d=${v%%:*} vc=${v##*:}
@@ -35,4 +35,4 @@ cmp -s stock.inf/final.dump stribeck.inf/final.dump || fail "final dump differs"
 cmp -s stock.inf/final.dump stribeck.0.05/final.dump && fail "vc 0.05 gives stock's dump"
 echo "ok: the drum at vc inf is stock pair granular + fix wall/gran/region (thermo, $n output" \
   "lines, dump of $(sed -n 4p stock.inf/final.dump) atoms identical); vc 0.05 differs;" \
-  "tilt at the end: inf $(tail -1 stock.inf/$out | awk '{print $3}'), 0.05 $(tail -1 stribeck.0.05/$out | awk '{print $3}') degrees"
+  "tilt at the end: inf $(tail -1 stock.inf/$out | awk '{print $3}'), 0.05 $(tail -1 stribeck.0.05/drum-stribeck.0.05.out | awk '{print $3}') degrees"
