@@ -43,7 +43,8 @@ static const WallModel models[] = {
     {"linear_history", "granular hertz 1e5 0 tangential linear_history 1e5 0 0.5", HERTZ_FN, true},
     {"mindlin", "granular hertz 1e5 0 tangential mindlin 1e5 0 0.5", HERTZ_FN, true},
     {"mindlin_force", "granular hertz 1e5 0 tangential mindlin/force 1e5 0 0.5", HERTZ_FN, true},
-    {"mindlin_rescale", "granular hertz 1e5 0 tangential mindlin_rescale 1e5 0 0.5", HERTZ_FN, true},
+    {"mindlin_rescale", "granular hertz 1e5 0 tangential mindlin_rescale 1e5 0 0.5", HERTZ_FN,
+     true},
     {"mindlin_rescale_force", "granular hertz 1e5 0 tangential mindlin_rescale/force 1e5 0 0.5",
      HERTZ_FN, true},
 };
@@ -130,8 +131,7 @@ static WallForces measure(LammpsRun &lmp, int steps = 1000)
               "run " +
               std::to_string(steps));
   auto scalar = [&](const char *id) {
-    return *(double *) lammps_extract_compute(lmp.handle, id, LMP_STYLE_GLOBAL,
-                                              LMP_TYPE_SCALAR);
+    return *(double *) lammps_extract_compute(lmp.handle, id, LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR);
   };
   auto variable = [&](const char *name) {
     auto *p = (double *) lammps_extract_variable(lmp.handle, name, nullptr);
@@ -166,9 +166,8 @@ static double cap(double fn, double vc, double vt)
 // classic models (define_classic_model) rescale the history after a slip without the
 // contact radius their force has, so their force falls back below the cap after each slip
 // and grows to it again: stock's behaviour, the cap is reached at each slip, never passed
-static void expect_forces(const WallForces &w, double fn, double cap1, double cap2,
-                          bool steady, const std::string &what, double s1 = -1.0,
-                          double s2 = -1.0)
+static void expect_forces(const WallForces &w, double fn, double cap1, double cap2, bool steady,
+                          const std::string &what, double s1 = -1.0, double s2 = -1.0)
 {
   const double tol = 1e-12 * fn;
   EXPECT_NEAR(w.fn1, fn, 1e-9 * fn) << what << ": sphere 1's normal force";
@@ -416,11 +415,11 @@ static const BadFix bad_fixes[] = {
      "Illegal fix wall/gran/stribeck vc -0.1: must be >= 0 or inf"},
     {"vc_negative_region", REGION_HERTZ " vc -2 region floor",
      "Illegal fix wall/gran/region/stribeck vc -2: must be >= 0 or inf"},
-    {"vc_nan", HERTZ " vc nan zplane 0 NULL",
-     "Expected floating point parameter instead of 'nan'"},
+    {"vc_nan", HERTZ " vc nan zplane 0 NULL", "Expected floating point parameter instead of 'nan'"},
     {"vc_word", MINDLIN " vc fast zplane 0 NULL",
      "Expected floating point parameter instead of 'fast'"},
-    {"vc_minus_inf", HERTZ " vc -inf zplane 0 NULL", "floating point.*'-inf'|vc -inf: must be >= 0"},
+    {"vc_minus_inf", HERTZ " vc -inf zplane 0 NULL",
+     "floating point.*'-inf'|vc -inf: must be >= 0"},
     {"vc_twice", HERTZ " vc 1 vc 2 zplane 0 NULL",
      "Illegal fix wall/gran/stribeck command: keyword vc given twice"},
     {"vc_twice_inf", MINDLIN " vc inf damping viscoelastic vc inf zplane 0 NULL",
@@ -448,7 +447,8 @@ static const BadFix bad_fixes[] = {
      "vc belongs to the wall model, before the wall style region"},
     {"vc_in_six_numbers", "wall/gran/stribeck hertz/history 1e5 NULL 50 vc 1 0.5 0 zplane 0 NULL",
      "Expected floating point parameter instead of 'vc'"},
-    {"stock_error_passes", HERTZ " vc 1 zplane 0 NULL wiggle q 1 1", "Illegal fix wall/gran command"},
+    {"stock_error_passes", HERTZ " vc 1 zplane 0 NULL wiggle q 1 1",
+     "Illegal fix wall/gran command"},
     {"region_keyword_on_flat", HERTZ " vc 1 region floor",
      "Region option only compatible with fix wall/gran/region"},
 };

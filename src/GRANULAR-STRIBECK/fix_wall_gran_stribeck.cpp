@@ -39,8 +39,7 @@ using namespace GranularStribeck;
 static bool is_wallstyle(const char *word)
 {
   return strcmp(word, "xplane") == 0 || strcmp(word, "yplane") == 0 ||
-      strcmp(word, "zplane") == 0 || strcmp(word, "zcylinder") == 0 ||
-      strcmp(word, "region") == 0;
+      strcmp(word, "zplane") == 0 || strcmp(word, "zcylinder") == 0 || strcmp(word, "region") == 0;
 }
 
 /* ----------------------------------------------------------------------

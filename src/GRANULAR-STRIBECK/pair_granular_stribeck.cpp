@@ -16,7 +16,8 @@
    instead of mu * Fncrit.  compute() and single() are pair granular's own: stock's
    tangential sub-model of each model is replaced by the same class with calculate_forces()
    wrapped (set mu to stribeck_mu(mu0, vc, vrel), the stock calculation, mu back to mu0;
-   granular_stribeck_tangential.cpp, shared with the wall fixes).  vrel is GranularModel::vrel, computed before the tangential model is called.  Where vc
+   granular_stribeck_tangential.cpp, shared with the wall fixes).  vrel is
+   GranularModel::vrel, computed before the tangential model is called.  Where vc
    is inf (the default) the stock sub-model is kept: stock pair granular's own code; at any
    finite vc above every sliding speed stribeck_mu returns mu0 itself, again stock's
    numbers digit for digit.
