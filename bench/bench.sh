@@ -236,3 +236,6 @@ $PYTHON "$top/bench/table.py" "$work" "$mode"
 
 # pair granular/stribeck against stock pair granular on the same scene (issue 22)
 "$top/bench/granular_stribeck.sh" "$build" "$reps"
+
+# the stribeck wall fixes against stock's on one deck (bench/in.walls)
+"$top/bench/walls_stribeck.sh" "$build" "$reps"
