@@ -10,6 +10,7 @@ set(_gs_walls_examples ${LAMMPS_SOURCE_DIR}/../examples)
 set(_gs_walls_dropins
   granular/in.pour.flatwall 3000
   granular/in.pour.drum 600
+  granular/in.pour.heat 2500
   granregion/in.granregion.box 5000
   pour/in.pour 6000)
 
