@@ -277,6 +277,29 @@ TEST(WallStribeckMotion, ShearedWall)
 }
 
 /* ----------------------------------------------------------------------
+   the region's own motion: the plane region moves along x at vw (region move), sphere 1 at
+   rest (v_T = vw), sphere 2 at vB (v_T = vB - vw).  LAMMPS takes the region's velocity from
+   its displacement over a step, so v_T is vw to rounding: the caps to 1e-12 F_N still
+------------------------------------------------------------------------- */
+
+TEST(WallStribeckMotion, MovingRegion)
+{
+  const WallModel &m = models[3];    // granular mindlin
+  const double vw = 2.0, vB = 2.5, vc = 1.0;
+  LammpsRun lmp;
+  setup_scene(lmp, 0.0, vB);
+  load(lmp);
+  lmp.command("variable dx equal 2.0*elapsed*dt\n"
+              "region floor delete\n"
+              "region floor plane 5 5 0 0 0 1 side in move v_dx NULL NULL units box\n" +
+              wall_fix(REGION, true, m, vc));
+  auto w = measure(lmp);
+  expect_forces(w, m.fn, cap(m.fn, vc, vw), cap(m.fn, vc, vB - vw), m.steady, "moving region",
+                +1.0, -1.0);
+  EXPECT_LT(w.max1, MU0 * m.fn * 0.9);
+}
+
+/* ----------------------------------------------------------------------
    vc among the wall model's keywords: before or after limit_damping (classic) and between
    the sub-models (granular) give the same forces; a region named vc is a region
 ------------------------------------------------------------------------- */
