@@ -9,8 +9,8 @@
 # kept), at vc 1e30 (the capped model, mu = mu0 on every contact: stock's trajectory, so the
 # cost of the cap alone) and at vc 0.06 (another trajectory: most contacts on the weakening
 # branch).  All variants in one invocation, REPEATS interleaved rounds; reported: the median
-# Modify time (the fixes; nve/sphere and gravity are the same in every variant) and loop
-# time, their ratios to stock, and the instructions executed in the wall fix's post_force
+# Modify time (the fixes; nve/sphere and gravity are the same in every variant), loop time
+# and CPU time (user + sys of the process, start-up included), their ratios to stock, and the instructions executed in the wall fix's post_force
 # (valgrind callgrind, inclusive, 200 steps; CALLGRIND=no skips them), which do not depend
 # on the load of the machine.  The thermo of vc inf and vc 1e30 is checked equal to stock's.
 set -euo pipefail
@@ -46,10 +46,13 @@ for r in $(seq "$reps"); do
     for v in "${variants[@]}"; do
       args "$w" "$v"
       log=log.$w.$v.$r
-      "$lmp" -nocite -screen none -log "$log" -var plugin "$plugin" -in "$deck" \
-        -var nsteps "$steps" "${a[@]}" > /dev/null
-      awk -v k="$w $v" '/^Loop time of/ {loop=$4} /^Modify +\|/ {mod=$5}
-        END {print k, loop, mod}' "$log" >> "$out.runs"
+      # CPU time (user + sys) as well: on a loaded machine the wall time mostly measures the
+      # share of a core the run got
+      TIMEFORMAT="%U %S"
+      cpu=$( { time "$lmp" -nocite -screen none -log "$log" -var plugin "$plugin" -in "$deck" \
+        -var nsteps "$steps" "${a[@]}" > /dev/null ; } 2>&1 )
+      awk -v k="$w $v" -v cpu="$cpu" '/^Loop time of/ {loop=$4} /^Modify +\|/ {mod=$5}
+        END {split(cpu, c, " "); print k, loop, mod, c[1] + c[2]}' "$log" >> "$out.runs"
       awk '/^ *Step /{on=1} /^Loop time/{on=0} on' "$log" > "thermo.$w.$v"
     done
     for v in inf 1e30; do
@@ -79,8 +82,8 @@ import statistics, sys
 runs, reps, steps, load0, load1, irfile = sys.argv[1:]
 t = {}
 for line in open(runs):
-    w, v, loop, mod = line.split()
-    t.setdefault((w, v), []).append((float(loop), float(mod)))
+    w, v, loop, mod, cpu = line.split()
+    t.setdefault((w, v), []).append((float(loop), float(mod), float(cpu)))
 ir = {}
 for line in open(irfile):
     f = line.split()
@@ -91,7 +94,8 @@ print(f"stribeck wall fixes against stock's: bench/in.walls (2025 grains, each i
       f"contact every step), 1 rank, {steps} steps, median of {reps} interleaved rounds; "
       f"load average {load0} before, {load1} after")
 print(f"{'wall':15s} {'variant':8s} {'loop s':>7s} {'ratio':>6s} {'Modify s':>8s} "
-      f"{'min-max':>13s} {'ratio':>6s} {'Ir post_force':>14s} {'ratio':>7s}")
+      f"{'min-max':>13s} {'ratio':>6s} {'CPU s':>6s} {'ratio':>6s} {'Ir post_force':>14s} "
+      f"{'ratio':>7s}")
 for w in sorted({k[0] for k in t}, key=lambda s: (s.split(':')[0], s)):
     for v in ["stock", "inf", "1e30", "0.06"]:
         k, s = (w, v), (w, "stock")
@@ -99,5 +103,6 @@ for w in sorted({k[0] for k in t}, key=lambda s: (s.split(':')[0], s)):
         irs = (f"{ir[k]:14d} {ir[k] / ir[s]:7.4f}" if k in ir and s in ir
                else f"{'-':>14s} {'-':>7s}")
         print(f"{w:15s} {v:8s} {med(k, 0):7.3f} {med(k, 0) / med(s, 0):6.3f} "
-              f"{med(k, 1):8.3f} {min(m):6.3f}-{max(m):<6.3f} {med(k, 1) / med(s, 1):6.3f} {irs}")
+              f"{med(k, 1):8.3f} {min(m):6.3f}-{max(m):<6.3f} {med(k, 1) / med(s, 1):6.3f} "
+              f"{med(k, 2):6.3f} {med(k, 2) / med(s, 2):6.3f} {irs}")
 PY
