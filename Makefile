@@ -31,6 +31,11 @@ test: build
 	@if [ -d analysis/tests ]; then \
 	  cd analysis && $(PYTHON) -m pytest -q; fi
 	@if [ -f study/pytest.ini ]; then cd study && $(PYTHON) -m pytest -q; fi
+	@# the study's own tests (its workflow), on this build: a ctest project of study/
+	@if [ -f study/tests/CMakeLists.txt ]; then \
+	  cmake -S study/tests -B $(BUILD)/study-tests -DGS_BUILD=$(abspath $(BUILD)) > /dev/null && \
+	  ctest --test-dir $(BUILD)/study-tests --output-on-failure -j$(NPROC) && \
+	  { grep -h '^SKIP: ' $(BUILD)/study-tests/Testing/Temporary/LastTest.log 2>/dev/null | sed 's/^/make test: skipped study test: /' || true; }; fi
 
 demo: build
 	@scripts/install-deps.sh analysis

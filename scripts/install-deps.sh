@@ -7,7 +7,7 @@
 #   test      pytest, venv/pip (the analysis' install test), and munge + Slurm for the
 #             single-node Slurm of the campaign test (make test)
 #   study     Snakemake (Debian 12: 7.21) and YAML / JSON-schema for Python: the study's
-#             workflow, study/workflow (make test: its tests)
+#             workflow, study/Snakefile (make test: its tests)
 #   cluster   FFTW3 for KSPACE of the cluster-style LAMMPS (make test-cluster)
 #   valgrind  valgrind (make valgrind)
 # No daemon is started or left enabled: services are kept from starting during the install

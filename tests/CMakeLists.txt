@@ -143,12 +143,6 @@ set_tests_properties(pair_opt_np1 pair_opt_np2 restart_roundtrip_opt_np1 restart
 # pair granular/stribeck (issue 22)
 include(${CMAKE_CURRENT_SOURCE_DIR}/granular.cmake)
 
-# the study's tests (study/tests: its Snakemake workflow), where the study is there; the
-# package's tests do not need it
-if(EXISTS ${PROJECT_SOURCE_DIR}/study/tests/CMakeLists.txt)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/study/tests ${CMAKE_CURRENT_BINARY_DIR}/study)
-endif()
-
 # reliability: ranks and decompositions, the long run shortened, faults (doc/reliability.md)
 include(${CMAKE_CURRENT_SOURCE_DIR}/faults.cmake)
 # builds of other configurations: -sf omp on a LAMMPS with OPENMP (make test-cluster);

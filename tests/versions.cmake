@@ -8,7 +8,7 @@
 #   examples/prepare/in.prepare     2Jun2022  create_atoms random ... overlap / maxtry
 #                                             (stops with an ERROR naming this below it)
 #   examples/shear/in.shear         7Feb2024  the ternary() function of its formulas
-#   examples/regression/in.regression, the study's workflow (study/workflow): run in.shear, so 7Feb2024
+#   examples/regression/in.regression runs in.shear, so 7Feb2024
 #   examples/pair/in.stribeck-shear any (29Sep2021 places the grains on lattice sites)
 # and LAMMPS_PLUGIN_PATH auto-loading (plugin_autoload, dropin_pour2d): 4May2022.
 # GoogleTest cases that make LAMMPS stop with an ERROR skip themselves (GTEST_SKIP) on a
@@ -20,7 +20,6 @@ set(_in_prepare "runs examples/prepare/in.prepare, which needs LAMMPS 2Jun2022 o
 set(GS_VERSION_RULES
   "^(scenes_shear_repro|scenes_regression_np[0-9]+|scenes_shear_contract)$" 20240207 "${_in_shear}"
   "^(extremes_(vc0|vc6e-6|vcinf|mu0|mu10|stiff|U100|tenfold|lost|phi066)|until_precise_deck)$" 20240207 "${_in_shear}"
-  "^workflow_(tiny|resume|twice|order|slurm|faults|kill|readonly|fulltable|fullwork)$" 20240207 "the study's workflow ${_in_shear}"
   "^(scenes_prepare|scenes_packing_.*|extremes_prepare_phi066)$" 20220602 "${_in_prepare}"
   "^(shear_restart_identical|shear_error_.*|longrun_1e5)$" 20240207 "${_in_shear}"
   "^(plugin_autoload|dropin_pour2d)$" 20220504 "loads the plugin from LAMMPS_PLUGIN_PATH, which LAMMPS reads since 4May2022"

@@ -13,52 +13,45 @@ detector, phi_c) is the package's (``analysis/stribeck_analysis``).
   it is not.
 """
 
+import contextlib
+import io
 import math
 import os
 from collections import defaultdict
 from dataclasses import dataclass, field
 
+from stribeck_analysis import cli as analysis_cli
 from stribeck_analysis import quake as qk
 from stribeck_analysis.readers import load_run
 from stribeck_analysis.tables import read_table
 
+from . import campaign as C
+from .campaign import SCENE_N, read_tsv  # noqa: F401  (the study's one reader and map of N)
+
 KN_DEFAULT, GAMMAN_DEFAULT = 1.5e7, 1.5e5
-SCENE_N = {"quick": 500, "paper": 2000}
 CONVENTIONS = ("inner", "centre")
 #: the series the quake verdict reads (R1.0), as ``Run.signal`` names them
 QUAKE_SIGNALS = ("szz", "Z", "eel")
 
 
 def definition(cdir):
-    """The campaign of the folder ``cdir`` (its ``campaign.yaml``), read and checked by the
-    workflow's reader (study/workflow/campaign.py, the one parser of definitions); a folder
-    without one, or a malformed one, stops with its ``campaign: ERROR``."""
-    import sys
-    wdir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow")
-    sys.path.insert(0, wdir)
-    try:
-        import campaign as C   # noqa: E402
-    finally:
-        sys.path.remove(wdir)
+    """The campaign of the folder ``cdir`` (its ``campaign.yaml``, read and checked by
+    campaign.py, the one parser of definitions); a malformed one stops with its
+    ``campaign: ERROR``."""
     try:
         return C.load(cdir)
     except C.CampaignError as e:
         raise SystemExit("\n".join(f"campaign: ERROR: {ln}" for ln in str(e).splitlines())) from None
 
 
-def read_tsv(path):
-    """Rows of a ``# a b c`` headed tab-separated file as dicts of strings."""
-    out = []
-    if not os.path.exists(path):
-        return out
-    with open(path) as fh:
-        cols = fh.readline().lstrip("#").strip().split("\t")
-        cols = [c.strip() for c in cols]
-        for ln in fh:
-            f = ln.rstrip("\n").split("\t")
-            if len(f) == len(cols):
-                out.append(dict(zip(cols, f)))
-    return out
+def analysis_table(*argv):
+    """The lines of the table the package's analysis command ``argv`` prints (its
+    ``stribeck_analysis.cli``, called in this process: the same text as on its command
+    line); none where it fails (its error on stderr)."""
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        rc = analysis_cli.main(list(argv))
+    return [] if rc else out.getvalue().splitlines()
 
 
 def contact_of(r):
@@ -226,7 +219,7 @@ def load(top, scene="quick", phic_path=None):
 def designed_grids(cdir, scene):
     """R1.0.1: the (centre phi, U) each material's campaign definitions design, default
     contact, frictionless packings of ``scene``: ``{(model, value): {phi: set of U}}`` from
-    every ``campaign.yaml`` (study/workflow/campaign.py)."""
+    every ``campaign.yaml`` (campaign.py)."""
     out = {}
     for name in sorted(os.listdir(cdir)):
         if not os.path.isfile(os.path.join(cdir, name, "campaign.yaml")):

@@ -1,11 +1,49 @@
-"""``study/tables/claims.tsv`` (every rule row, both conventions) and the verdict columns of
-``study/tables/phic.tsv`` (``rule paper source verdict``)."""
+"""``study/tables/claims.tsv`` (every rule row, both conventions) and ``study/tables/phic.tsv``
+(phi_c per campaign, material, speed and convention, by the package's ``phic``, with the
+verdict columns ``rule paper source verdict``)."""
 
+import glob
 import math
+import os
 
 from . import paper as P
 from . import rules as R
-from .data import CONVENTIONS, contact_of, read_tsv
+from .campaign import SCENE_N
+from .data import CONVENTIONS, analysis_table, contact_of, definition, read_tsv
+
+#: the columns of phic.tsv before the verdict columns (status stays last)
+PHIC_COLUMNS = ("model mu0 Vc lambda_SH U scene N convention phi_c err significance runs prep "
+                "campaign Kn gamman status").split()
+
+
+def phic_campaigns(top):
+    """The campaign folders phic.tsv reads: ``phic-*`` and ``table1-*`` with a definition and
+    rows (in the order of their paths, each ending in '/')."""
+    dirs = [d for pat in ("phic-*", "table1-*")
+            for d in sorted(glob.glob(os.path.join(top, "study", "campaigns", pat, "")))]
+    return [d.rstrip("/") for d in dirs if os.path.isfile(os.path.join(d, "campaign.yaml"))
+            and os.path.isfile(os.path.join(d, "runs.tsv")) and os.path.getsize(os.path.join(d, "runs.tsv"))]
+
+
+def phic_raw(dirs):
+    """phi_c of each campaign of ``dirs`` in both conventions (the package's ``phic`` on its
+    runs.tsv), one line per curve, the columns PHIC_COLUMNS (header first)."""
+    out = ["# " + "\t".join(PHIC_COLUMNS)]
+    for d in dirs:
+        camp = definition(d)
+        for conv in ("centre", "inner"):
+            lines = analysis_table("phic", "-q", os.path.join(d, "runs.tsv"), "--convention", conv)
+            if not lines:
+                raise SystemExit(f"phic: {d}: the analysis' phic failed (above)")
+            hdr = [h.strip() for h in lines[0].lstrip("#").split("\t")]
+            extra = dict(scene=camp["scene"], N=str(SCENE_N[camp["scene"]]), convention=conv,
+                         prep=camp["prep"], campaign=os.path.basename(d))
+            for ln in lines[1:]:
+                if ln.startswith("#"):
+                    continue
+                r = dict(zip(hdr, ln.split("\t")), **extra)
+                out.append("\t".join(r[c] for c in PHIC_COLUMNS))
+    return out
 
 
 def old_verdicts(path):

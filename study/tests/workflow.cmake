@@ -1,4 +1,4 @@
-# The study's Snakemake workflow (study/workflow; study/tests/workflow.sh says what each
+# The study's Snakemake workflow (study/Snakefile; study/tests/workflow.sh says what each
 # case checks). Needs snakemake (scripts/install-deps.sh study).
 set(_wf ${CMAKE_CURRENT_SOURCE_DIR}/workflow.sh)
 set(_wf_dir ${CMAKE_CURRENT_BINARY_DIR}/workflow_configs)
@@ -9,8 +9,8 @@ set(_wf_a "materials:\n  a: {model: ch, mu0: 0.2}\n")
 # matching REGEX, by snakemake -n, snakemake --cores 1 and campaign.py check; nothing starts
 function(gs_workflow_error name regex text)
   file(WRITE ${_wf_dir}/${name}.yaml "${text}")
-  add_test(NAME workflow_error_${name} COMMAND ${_wf} ${CMAKE_BINARY_DIR} error "${regex}" ${_wf_dir}/${name}.yaml)
-  set_tests_properties(workflow_error_${name} PROPERTIES SKIP_RETURN_CODE 77)
+  add_test(NAME workflow_error_${name} COMMAND ${_wf} ${GS_BUILD} error "${regex}" ${_wf_dir}/${name}.yaml)
+  set_tests_properties(workflow_error_${name} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${MPI_ENV}")
 endfunction()
 
 # malformed definitions (the 13 cases the bash runner refused, in YAML)
@@ -55,28 +55,28 @@ gs_workflow_error(order_two_a_line "two.order:1: 'a_U100_phi0.58_seed1 a_U100_ph
 
 # the tiny campaign through snakemake --cores 2 (its tables are the fixture of resume and
 # slurm); killed with SIGKILL mid-campaign and resumed; its runs in the order of an order file
-add_test(NAME workflow_tiny COMMAND ${_wf} ${CMAKE_BINARY_DIR} tiny)
+add_test(NAME workflow_tiny COMMAND ${_wf} ${GS_BUILD} tiny)
 set_tests_properties(workflow_tiny PROPERTIES FIXTURES_SETUP workflow_tiny)
-add_test(NAME workflow_resume COMMAND ${_wf} ${CMAKE_BINARY_DIR} resume)
-add_test(NAME workflow_order COMMAND ${_wf} ${CMAKE_BINARY_DIR} order)
+add_test(NAME workflow_resume COMMAND ${_wf} ${GS_BUILD} resume)
+add_test(NAME workflow_order COMMAND ${_wf} ${GS_BUILD} order)
 # two campaigns side by side, two Snakemake processes in one folder (as study/ has them)
-add_test(NAME workflow_twice COMMAND ${_wf} ${CMAKE_BINARY_DIR} twice)
+add_test(NAME workflow_twice COMMAND ${_wf} ${GS_BUILD} twice)
 # the same tiny campaign with the Slurm profile on a single-node Slurm (77: skipped, why)
-add_test(NAME workflow_slurm COMMAND ${_wf} ${CMAKE_BINARY_DIR} slurm)
+add_test(NAME workflow_slurm COMMAND ${_wf} ${GS_BUILD} slurm)
 set_tests_properties(workflow_resume workflow_twice workflow_slurm PROPERTIES FIXTURES_REQUIRED workflow_tiny)
 # a campaign of two longer runs straight through (the fixture), then: killed between restart
 # files and resumed, here and from its checkpoint elsewhere; read-only and full folders
 # (tmpfs mounts: skipped with the reason where they cannot be made, e.g. not root)
-add_test(NAME workflow_faults COMMAND ${_wf} ${CMAKE_BINARY_DIR} faults)
+add_test(NAME workflow_faults COMMAND ${_wf} ${GS_BUILD} faults)
 set_tests_properties(workflow_faults PROPERTIES FIXTURES_SETUP workflow_faults)
 foreach(c kill readonly fulltable fullwork)
-  add_test(NAME workflow_${c} COMMAND ${_wf} ${CMAKE_BINARY_DIR} ${c})
+  add_test(NAME workflow_${c} COMMAND ${_wf} ${GS_BUILD} ${c})
   set_tests_properties(workflow_${c} PROPERTIES FIXTURES_REQUIRED workflow_faults)
 endforeach()
 # a fresh clone has nothing to do for every complete campaign
-add_test(NAME workflow_fresh_clone COMMAND ${_wf} ${CMAKE_BINARY_DIR} clone)
+add_test(NAME workflow_fresh_clone COMMAND ${_wf} ${GS_BUILD} clone)
 set(_wf_runs workflow_tiny workflow_resume workflow_twice workflow_order workflow_slurm workflow_faults workflow_kill
   workflow_readonly workflow_fulltable workflow_fullwork)
 set_tests_properties(${_wf_runs} PROPERTIES ENVIRONMENT "${MPI_ENV}" RUN_SERIAL TRUE TIMEOUT 900)
-set_tests_properties(workflow_fresh_clone PROPERTIES TIMEOUT 600)
+set_tests_properties(workflow_fresh_clone PROPERTIES TIMEOUT 600 ENVIRONMENT "${MPI_ENV}")
 set_tests_properties(${_wf_runs} workflow_fresh_clone PROPERTIES SKIP_RETURN_CODE 77)

@@ -1,9 +1,9 @@
 #!/bin/bash
-# workflow.sh BUILD_DIR CASE [ARGS]: the study's Snakemake workflow (study/workflow/Snakefile).
-# Scratch in BUILD_DIR/tests/workflow. Cases:
+# workflow.sh BUILD_DIR CASE [ARGS]: the study's Snakemake workflow (study/Snakefile).
+# Scratch in $GS_WF_BASE (default BUILD_DIR/tests/workflow). Cases:
 #   error REGEX YAML  `snakemake -n` and `snakemake --cores 1` on the malformed campaign YAML
 #                     both fail with a "campaign: ERROR" matching REGEX, start no job and make
-#                     no work folder; `campaign.py check` says the same with exit status 2
+#                     no work folder; `python3 -m stribeck_study check` says the same with exit status 2
 #   tiny    the tiny campaign (study/tests/campaign/tiny.yaml) through `snakemake --cores 2`:
 #           the dry run's cost is the formula's (study/campaigns.md), 4 summary and 4 quake
 #           rows with the work folder's code commit, a second dry run has nothing to do
@@ -38,9 +38,9 @@
 #           (from its restart file if it wrote one: then byte for byte the straight run) and
 #           its row is added
 #   clone   a fresh `git clone` of the committed tree: `snakemake -n` has nothing to do for
-#           every campaign whose runs.tsv holds all its runs, and for tables, figures, results;
+#           every campaign whose runs.tsv holds all its runs, and for phic claims figures report;
 #           one whose table lacks runs lists exactly those
-#   slurm   the tiny campaign with the Slurm profile (study/workflow/profiles/slurm) on a
+#   slurm   the tiny campaign with the Slurm profile (study/profiles/slurm) on a
 #           single-node Slurm (study/tests/slurm/single-node.sh): every run a batch job, the
 #           rows equal to those of `tiny`; exit 77 where Slurm cannot start
 # The mount cases need root (mount -t tmpfs); without it they exit 77 (skipped).
@@ -50,7 +50,7 @@ case=$2
 shift 2
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
-base=$build/tests/workflow
+base=${GS_WF_BASE:-$build/tests/workflow}
 PYTHON=${PYTHON:-/usr/bin/python3}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 fail() { echo "FAIL: $*"; exit 1; }
@@ -62,11 +62,12 @@ case "${LD_PRELOAD:-}" in
 esac
 command -v snakemake > /dev/null || fail "no snakemake (scripts/install-deps.sh study installs Debian's)"
 rows() { grep -vc '^#' "$1" 2>/dev/null || echo 0; }
+st() { (cd "$top/study" && "$PYTHON" -m stribeck_study "$@"); }   # the study's commands
 # smk DIR WORK ARGS...: snakemake in study/ (its own .snakemake metadata under DIR, or
 # under $SMKDIR) on the campaign folder DIR
 smk() {
   local d=$1 w=$2; shift 2
-  (cd "$top/study" && snakemake --directory "${SMKDIR:-$d}" -s "$top/study/workflow/Snakefile" \
+  (cd "$top/study" && snakemake --directory "${SMKDIR:-$d}" -s "$top/study/Snakefile" \
      --config campaign="$d" build="$build" work="$w" "$@")
 }
 sh=sh_U100_phi0.62_seed1 ch=ch_U100_phi0.62_seed1   # the runs of the faults campaign
@@ -132,8 +133,8 @@ case "$case" in
       echo "$out" | grep -q "^rule \|^localrule " && fail "snakemake $a started a job: $out"
     done
     [ -e "$d/work" ] && fail "a work folder was made"
-    out=$("$PYTHON" "$top/study/workflow/campaign.py" check "$d" 2>&1); rc=$?
-    [ $rc -eq 2 ] && echo "$out" | grep -q "campaign: ERROR: .*$regex" || fail "campaign.py check: status $rc: $out"
+    out=$(st check "$d" 2>&1); rc=$?
+    [ $rc -eq 2 ] && echo "$out" | grep -q "campaign: ERROR: .*$regex" || fail "stribeck_study check: status $rc: $out"
     rm -rf "$d"
     echo "ok: refused: $(echo "$out" | grep -m1 ERROR)" ;;
 
@@ -157,7 +158,7 @@ case "$case" in
     code=$(cat "$d/work/tiny/code/commit")
     [ "$(awk -F'\t' -v c="$code" '!/^#/ && $NF == c' "$d/tiny/runs.tsv" | wc -l)" -eq 4 ] \
       || fail "the code column is not the work folder's commit $code: $(cut -f1,30- "$d/tiny/runs.tsv")"
-    for n in $("$PYTHON" "$top/study/workflow/campaign.py" list "$d/tiny" | cut -d' ' -f1); do
+    for n in $(st list "$d/tiny" | cut -d' ' -f1); do
       row "$d/tiny/runs.tsv" "$n" > /dev/null && row "$d/tiny/quakes.tsv" "$n" > /dev/null || fail "no rows of $n"
     done
     echo "ok: snakemake --cores 2: the 4 runs' summary and quake rows in $((SECONDS - t0)) s, code column $code"
@@ -224,8 +225,8 @@ case "$case" in
       mkdir -p "$d/c$c/tiny"
       { cat "$here/campaign/tiny.yaml"; echo "order: order"; } > "$d/c$c/tiny/campaign.yaml"
       printf '# the order of the test\nsh_U100_phi0.62_seed1\n\nch_U100_phi0.62_seed1   # second\n' > "$d/c$c/tiny/order"
-      got=$("$PYTHON" "$top/study/workflow/campaign.py" list "$d/c$c/tiny" | cut -d' ' -f1 | tr '\n' ' ')
-      [ "$got" = "$want " ] || fail "campaign.py list: '$got', want '$want'"
+      got=$(st list "$d/c$c/tiny" | cut -d' ' -f1 | tr '\n' ' ')
+      [ "$got" = "$want " ] || fail "stribeck_study list: '$got', want '$want'"
       # the packings are shared (d/work/packings): the second campaign starts with runs
       smk "$d/c$c/tiny" "$d/work/c$c" --cores $c > "$d/c$c.log" 2>&1 || fail "--cores $c: $(tail -5 "$d/c$c.log")"
       [ "$(rows "$d/c$c/tiny/runs.tsv")" -eq 4 ] || fail "--cores $c: $(rows "$d/c$c/tiny/runs.tsv") rows, want 4"
@@ -381,7 +382,7 @@ case "$case" in
     for y in "$d"/repo/study/campaigns/*/campaign.yaml; do
       c=$(basename "$(dirname "$y")")
       [ -s "$(dirname "$y")/runs.tsv" ] || continue
-      p=$("$PYTHON" "$d/repo/study/workflow/campaign.py" list "$(dirname "$y")" | grep -c ' pending$')
+      p=$(cd "$d/repo/study" && "$PYTHON" -m stribeck_study list "$(dirname "$y")" | grep -c ' pending$')
       out=$(cd "$d/repo/study" && snakemake -n --config campaign="$c" build="$build" 2>&1) || fail "$c: $out"
       if [ "$p" -eq 0 ]; then
         echo "$out" | grep -q "Nothing to be done" || fail "complete campaign $c has something to do: $out"
@@ -396,9 +397,11 @@ case "$case" in
     done
     [ "$n" -ge 9 ] || fail "only $n complete campaigns found"
     echo "ok: fresh clone: nothing to be done for each of the $n complete campaigns"
-    out=$(cd "$d/repo/study" && snakemake -n tables figures results --config campaign="phic-quick-U1" build="$build" 2>&1) || fail "$out"
+    out=$(cd "$d/repo/study" && snakemake -n phic claims figures report --config campaign="phic-quick-U1" build="$build" 2>&1) || fail "$out"
     echo "$out" | grep -q "Nothing to be done" || fail "fresh clone: tables, figures or results.md to be made again: $out"
-    echo "ok: and for the targets tables, figures and results (study/results.md)"
+    out=$(cd "$d/repo/study" && snakemake -n 2>&1) || fail "$out"
+    echo "$out" | grep -q "Nothing to be done" || fail "fresh clone: plain snakemake -n has something to do: $out"
+    echo "ok: and for the targets phic, claims, figures and report, and for a plain snakemake -n"
     rm -rf "$d" ;;
 
   slurm)
@@ -410,7 +413,7 @@ case "$case" in
     slurm_up "$d"
     mkdir -p "$d/tiny"; cp "$here/campaign/tiny.yaml" "$d/tiny/campaign.yaml"
     t0=$SECONDS
-    smk "$d/tiny" "$d/work" --profile "$top/study/workflow/profiles/slurm" > "$d/smk.log" 2>&1 \
+    smk "$d/tiny" "$d/work" --profile "$top/study/profiles/slurm" > "$d/smk.log" 2>&1 \
       || fail "snakemake --profile slurm: $(tail -8 "$d/smk.log"; cat "$d"/tiny/.snakemake/slurm/*.out 2>/dev/null | tail -5)"
     jobs=$(grep -c "Submitted job .* with external jobid" "$d/smk.log")
     [ "$jobs" -ge 4 ] || fail "only $jobs batch jobs submitted, want the 4 runs at least: $(tail -5 "$d/smk.log")"

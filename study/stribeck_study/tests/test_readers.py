@@ -1,27 +1,18 @@
-"""The reader scripts whose output study/results.md quotes, run on the committed campaign
-tables: each test asserts the numbers the report's text states, so a change of the
+"""The tables whose output study/results.md quotes (stribeck_study.diagnostics), made from the
+committed campaign tables: each test asserts the numbers the report's text states, so a change of the
 detector, a reader or a committed row that moves them fails here (not a verdict: R1's rows
 are the verdict engine's, test_rules.py)."""
 
-import os
-import subprocess
-import sys
-
-HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPTS = os.path.join(HERE, "..", "..", "scripts")
+from stribeck_study import diagnostics
 
 
-def run_script(name):
-    return subprocess.run([sys.executable, os.path.join(SCRIPTS, name)], check=True,
-                          capture_output=True, text=True).stdout
-
-
-def test_fig7_u001_alpha_quakes_beta_smooth():
+def test_fig7_u001_alpha_quakes_beta_smooth(capsys):
     """results.md, Fig. 7: at U = 0.01, SH V_c 0.06 at 0.627 inner (I 2.6e-5, 3.1e-5) quakes
     on two of three series in both seeds; CH mu0 0.2 at 0.616 and 0.627 inner is smooth in
     all four runs; SH at 0.611 quakes in neither seed."""
     rows = {}
-    for line in run_script("fig7-u001").splitlines():
+    diagnostics.fig7_u001()
+    for line in capsys.readouterr().out.splitlines():
         if line.startswith("#"):
             continue
         f = line.split("\t")

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Accuracy table of doc/timestep.md from the runs of study/timestep/accuracy_table.sh.
+"""Accuracy table of doc/timestep.md from the runs of bench/timestep/accuracy_table.sh.
 
-    /usr/bin/python3 study/timestep/accuracy_table.py BUILD
+    /usr/bin/python3 bench/timestep/accuracy_table.py BUILD
 
 dt:      error of the window means of szz, mu_eff, Z and xi_Z at dt = 0.25 ... 2 x the
          limit at rest against the run at 0.125 x (same packing, same strain path), with the CPU
@@ -75,7 +75,7 @@ def main():
     build = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "build")
     work = os.path.join(build, "bench-accuracy")
     if not os.path.isdir(work):
-        sys.exit(f"accuracy_table.py: ERROR: no runs in {work}: run study/timestep/accuracy_table.sh {build} first")
+        sys.exit(f"accuracy_table.py: ERROR: no runs in {work}: run bench/timestep/accuracy_table.sh {build} first")
     os.chdir(work)
     lines = []
     dtdata = {}

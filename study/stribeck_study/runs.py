@@ -1,11 +1,6 @@
-"""What the rules of study/workflow/Snakefile do: the code snapshot, a packing, a shear run
-(resumed, or rerun at a lower safety), its rows, checkpoints and the batched commit.
-
-    python3 runs.py code WORK BUILD                  the decks and plugin every run of WORK uses
-    python3 runs.py pack CAMPAIGN WORK PACKS PACKING prepare a packing (once: others wait)
-    python3 runs.py run CAMPAIGN WORK PACKS RUN      one run and its rows
-    python3 runs.py checkpoint CAMPAIGN WORK         restarts of unfinished runs -> CAMPAIGN/resume/
-    python3 runs.py sync CAMPAIGN WORK               checkpoint, then one git commit of the campaign
+"""What the jobs of study/Snakefile do: the code snapshot, a packing, a shear run (resumed,
+or rerun at a lower safety), its rows, checkpoints, the batched commit, quakes.tsv anew
+(``python3 -m stribeck_study code|pack|run|checkpoint|sync|quakes ...``: cli.py).
 
 The behaviour is that of the bash runner this replaced (study/scripts/campaign), step for step:
 a run is done once its row is in CAMPAIGN/runs.tsv (written last, whole, renamed into
@@ -24,11 +19,10 @@ import sys
 import tarfile
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import campaign as C  # noqa: E402
+from . import campaign as C
+from .data import analysis_table
 
 TOP = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-PYTHON = os.environ.get("PYTHON", "/usr/bin/python3")
 os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
 os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
 DTCHECK = re.compile(r"^ERROR: Timestep .* exceeds .* the stable limit", re.M)
@@ -106,7 +100,7 @@ def find_run(camp, name):
     for r in camp["runs"]:
         if r["name"] == name:
             return r
-    die(f"no run {name} in {camp['yaml']} (see: python3 study/workflow/campaign.py list {camp['dir']})")
+    die(f"no run {name} in {camp['yaml']} (see: python3 -m stribeck_study list {camp['dir']})")
 
 
 def pack(camp, work, packs, name):
@@ -133,11 +127,10 @@ def pack(camp, work, packs, name):
 
 
 def analysis(what, params):
-    out = subprocess.run([PYTHON, "-m", "stribeck_analysis", what, "-q", params],
-                         cwd=os.path.join(TOP, "analysis"), capture_output=True, text=True)
-    if out.returncode:
+    """(header, row) of the analysis' table of one run, or (None, None) where it fails."""
+    lines = analysis_table(what, "-q", params)
+    if not lines:
         return None, None
-    lines = out.stdout.splitlines()
     return lines[0], [ln for ln in lines if not ln.startswith("#")][0]
 
 
@@ -302,9 +295,39 @@ def checkpoint(camp, work):
     print(f"campaign {camp['name']}: {kept} checkpoints kept, {dropped} of finished runs removed")
 
 
+def walltime(camp, work):
+    """CAMPAIGN/walltime.tsv: the wall seconds of each finished run (Snakemake's benchmark
+    files of the work folder; rows of runs whose files are gone are kept)."""
+    path = os.path.join(camp["dir"], "walltime.tsv")
+    out = {r["run"]: f"{r['run']}\t{r['wall_s']}" for r in C.read_tsv(path)}
+    done = C.done_runs(camp["table"])
+    for r in camp["runs"]:
+        b = C.read_tsv(os.path.join(work, "benchmarks", r["name"] + ".tsv"))
+        if r["name"] in done and b:   # (its cpu_time misses lmp: sampled)
+            out[r["name"]] = f"{r['name']}\t{float(b[0]['s']):.1f}"
+    if out:
+        put_file(path, "# run\twall_s\n" + "".join(out[r["name"]] + "\n" for r in camp["runs"] if r["name"] in out))
+
+
+def writable(camp):
+    """The work, campaign and packing folders (made by the jobs if not there yet) can be
+    written: else an ERROR, before any job starts."""
+    for path, what in ((camp["work"], "work folder"), (camp["dir"], "campaign folder (runs.tsv)"),
+                       (camp["packs"], "packing folder")):
+        d = path
+        while not os.path.isdir(d):
+            d = os.path.dirname(d)
+        if not os.access(d, os.W_OK):
+            st = os.statvfs(d)
+            why = f"read-only or no permission; {st.f_bavail * st.f_frsize // 1024} kB free"
+            made = "is not writable" if d == path else f"cannot be made ({d} is not writable)"
+            raise OSError(f"campaign: ERROR: {what} {path} {made} ({why})")
+
+
 def sync(camp, work):
-    """Checkpoints, then the campaign folder's new rows and checkpoints in one commit (under
-    the table's lock: no row is half written while it is added)."""
+    """Wall times, checkpoints, then the campaign folder's new rows and checkpoints in one
+    commit (under the table's lock: no row is half written while it is added)."""
+    walltime(camp, work)
     if os.path.isdir(os.path.join(work, "code")):
         checkpoint(camp, work)
     cdir = camp["dir"]
@@ -328,30 +351,23 @@ def sync(camp, work):
         print(f"campaign {camp['name']}: committed ({rows} of {len(camp['runs'])} rows)")
 
 
-def main(argv):
-    if not argv:
-        print(__doc__.split("\n\n")[1], file=sys.stderr)
-        return 2
-    cmd = argv[0]
-    if cmd == "code":
-        code(argv[1], argv[2])
-        return 0
-    try:
-        camp = C.load(argv[1])
-    except C.CampaignError as e:
-        die(str(e))
-    if cmd == "pack":
-        pack(camp, argv[2], argv[3], argv[4])
-    elif cmd == "run":
-        run(camp, argv[2], argv[3], argv[4])
-    elif cmd == "checkpoint":
-        checkpoint(camp, argv[2])
-    elif cmd == "sync":
-        sync(camp, argv[2])
-    else:
-        die(f"unknown command {cmd}")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+def requake(camp, work):
+    """quakes.tsv anew, one row per run of runs.tsv whose series is still in the work folder,
+    by today's quake detector (for when its rule changes); the rows of runs whose series are
+    gone are kept. Under the table's lock: it can run while the campaign does."""
+    if not C.done_runs(camp["table"]):
+        die(f"no {camp['table']}")
+    with open(camp["table"] + ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        names = [r["run"] for r in C.read_tsv(camp["table"])]
+        params = [os.path.join(work, n + ".params") for n in names if os.path.isfile(os.path.join(work, n + ".params"))]
+        if not params:
+            die(f"no series of {camp['dir']} in {work}")
+        lines = analysis_table("quake", "-q", *params)
+        new = [lines[0]] + [re.sub(r"\.params$", "", os.path.basename(ln.split("\t", 1)[0])) + "\t"
+                            + ln.split("\t", 1)[1] for ln in lines[1:]]
+        have = {ln.split("\t", 1)[0] for ln in new[1:]}
+        if os.path.isfile(camp["quakes"]):
+            new += [ln for ln in open(camp["quakes"]).read().splitlines()[1:] if ln.split("\t", 1)[0] not in have]
+        put_file(camp["quakes"], "\n".join(new) + "\n")
+    print(f"campaign-quakes: {len(new) - 1} rows in {camp['quakes']} ({len(params)} from series)")

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Stability map of the timestep: the largest stable dt of the quick scene, by bisection.
 
-    /usr/bin/python3 study/timestep/stability_map.py BUILD [POINT ...]     (study/timestep/stability_map.sh)
+    /usr/bin/python3 bench/timestep/stability_map.py BUILD [POINT ...]     (bench/timestep/stability_map.sh)
 
 For each point of the map (material, packing, driving, friction) it shears the quick
 packing (500 grains, examples/prepare, seed 1) with examples/shear/in.shear for a fixed
@@ -312,7 +312,7 @@ def main():
     results = [reclassify(r) for r in results]
     json.dump(results, open(out, "w"), indent=1)
     if not results:
-        sys.exit(f"stability_map.py: ERROR: no points in {out}: run study/timestep/stability_map.sh {build} first")
+        sys.exit(f"stability_map.py: ERROR: no points in {out}: run bench/timestep/stability_map.sh {build} first")
     tab = table(results)
     json.dump(results, open(out, "w"), indent=1)
     print(tab)

@@ -1,8 +1,8 @@
 #!/bin/bash
-# study/timestep/accuracy_table.sh [BUILD] [DECK]
+# bench/timestep/accuracy_table.sh [BUILD] [DECK]
 # Runs of the accuracy table of doc/timestep.md (about 20 core-minutes): the quick scene
 # (N 500) and the paper scene (N 2000) at phi = 0.63, U = 1 cm/s, then
-# study/timestep/accuracy_table.py BUILD draws the table and the figure.
+# bench/timestep/accuracy_table.py BUILD draws the table and the figure.
 #   dt:     CH mu0 0.2 and SH Vc 0.06, seed 1, strain 0.05 + 0.1,
 #           dt = 0.125 (reference), 0.25, 0.5, 1, 2 x the stable limit at rest (-var safety,
 #           fix dt/check off)

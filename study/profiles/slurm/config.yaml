@@ -1,5 +1,5 @@
-# Snakemake profile: every job of study/workflow/Snakefile as a Slurm batch job (issue 20).
-#   cd study && snakemake --profile workflow/profiles/slurm --config campaign=NAME
+# Snakemake profile: every job of study/Snakefile as a Slurm batch job (issue 20).
+#   cd study && snakemake --profile profiles/slurm --config campaign=NAME
 # Snakemake 7.21's own --slurm executor stops at once without accounting (it asks sacct for
 # an account and needs $USER): the generic cluster mode is used, sbatch --parsable to
 # submit, status.py (squeue, then scontrol) for the state of a job. Add sbatch options

@@ -1,14 +1,9 @@
-"""A campaign definition (study/campaigns/NAME/campaign.yaml): read, checked, expanded into runs.
+"""A campaign definition (study/campaigns/NAME/campaign.yaml): read, checked, expanded into runs;
+the study's one reader of tab-separated tables (read_tsv) and its one map of scene to N.
 
-Used by the Snakefile (study/workflow/Snakefile) and by its scripts; also a command:
+Commands (``python3 -m stribeck_study check|list|cost DIR``): stribeck_study/cli.py.
 
-    python3 study/workflow/campaign.py check DIR|YAML      check it, print the number of runs
-    python3 study/workflow/campaign.py list DIR|YAML       one line per run: NAME done|pending,
-                                                           in the order they run (key order:)
-    python3 study/workflow/campaign.py cost DIR|YAML [--dt S] [--us U]   pending core-hours
-    python3 study/workflow/campaign.py get DIR|YAML KEY...  values of scene prep keep restart_every strain
-
-The checks: study/workflow/campaign.schema.yaml (structure, keys, kinds of value), then the
+The checks: campaign.schema.yaml beside this file (structure, keys, kinds of value), then the
 numeric bounds here. Every scalar is kept as written (YAML BaseLoader): the names of runs
 and packings are made of the definition's own spelling, as the bash runner that came before
 (study/scripts/campaign, removed) made them, so that its rows name the same runs.
@@ -19,7 +14,6 @@ vc, -var kn; in.prepare -var muprep, -var vcprep) are written in one place, deck
 
 import os
 import re
-import sys
 
 import yaml
 
@@ -27,6 +21,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SCHEMA = os.path.join(HERE, "campaign.schema.yaml")
 NUM = re.compile(r"^[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?$")
 LIST_KEYS = ("phi", "seeds", "U")
+#: grains of a scene (doc/scenes.md; in.prepare makes them), and its atoms with the walls'
+SCENE_N = {"quick": 500, "paper": 2000}
+SCENE_ATOMS = {"quick": 550, "paper": 2200}
 
 
 class CampaignError(Exception):
@@ -248,7 +245,7 @@ def read_order(path, names):
                 raise CampaignError(f"{path}:{i}: '{' '.join(words)}': want one run name a line")
             if words[0] not in names:
                 raise CampaignError(f"{path}:{i}: {words[0]} is not a run of this campaign "
-                                    "(python3 study/workflow/campaign.py list DIR)")
+                                    "(python3 -m stribeck_study list DIR)")
             if words[0] in out:
                 raise CampaignError(f"{path}:{i}: {words[0]} named twice")
             out.append(words[0])
@@ -278,12 +275,20 @@ def deck_vars(mat):
             extra, ksuffix)
 
 
+def read_tsv(path):
+    """Rows of a ``# a b c`` headed tab-separated file as dicts of strings (none if the file
+    is not there); a row of another length than the header's is left out."""
+    if not os.path.exists(path):
+        return []
+    with open(path) as fh:
+        cols = [c.strip() for c in fh.readline().lstrip("#").strip().split("\t")]
+        rows = (ln.rstrip("\n").split("\t") for ln in fh)
+        return [dict(zip(cols, f)) for f in rows if len(f) == len(cols)]
+
+
 def done_runs(table):
     """Names of the runs with a row in the table (runs.tsv)."""
-    if not os.path.isfile(table):
-        return set()
-    with open(table) as f:
-        return {ln.split("\t", 1)[0] for ln in f if ln.strip() and not ln.startswith("#")}
+    return {r["run"] for r in read_tsv(table)}
 
 
 def pending(camp):
@@ -293,8 +298,8 @@ def pending(camp):
 
 def cost(camp, runs, dt=3.6e-5, us=0.2):
     """Core-hours of runs: steps = strain * Z0/phi / (U dt), Z0 = 10.786 cm/phi (both
-    scenes), atoms = 550 (quick) or 2200 (paper), us microseconds per atom-step."""
-    atoms = 2200 if camp["scene"] == "paper" else 550
+    scenes), atoms of the scene (SCENE_ATOMS), us microseconds per atom-step."""
+    atoms = SCENE_ATOMS[camp["scene"]]
     return sum(camp["strain"] * (10.786 / float(r["phi"])) / (float(r["U"]) * dt) * atoms * us * 1e-6 / 3600
                for r in runs)
 
@@ -303,39 +308,3 @@ def cost_line(camp, dt=3.6e-5, us=0.2):
     p = pending(camp)
     return (f"campaign {camp['name']}: {len(camp['runs'])} runs, {len(p)} pending, "
             f"{cost(camp, p, dt, us):.3g} core-hours at dt = {dt:g} s, {us:g} us per atom-step")
-
-
-def main(argv):
-    if len(argv) < 2 or argv[0] not in ("check", "list", "cost", "get"):
-        print("campaign: ERROR: want a command:\n" + __doc__.split("\n\n")[2], file=sys.stderr)
-        return 2
-    try:
-        camp = load(argv[1])
-    except CampaignError as e:
-        print("\n".join(f"campaign: ERROR: {ln}" for ln in str(e).splitlines()), file=sys.stderr)
-        return 2
-    if argv[0] == "check":
-        mats = len(camp["definition"]["materials"])
-        print(f"campaign {camp['name']}: {mats} materials, {len(camp['runs'])} runs, "
-              f"{len(pending(camp))} pending (table {camp['table']})")
-    elif argv[0] == "get":
-        keys = ("scene", "prep", "keep", "restart_every", "strain")
-        bad = [k for k in argv[2:] if k not in keys]
-        if bad or len(argv) < 3:
-            print(f"campaign: ERROR: get {' '.join(bad)}: want keys of {' '.join(keys)}", file=sys.stderr)
-            return 2
-        print(" ".join(str(camp[k]) for k in argv[2:]))
-    elif argv[0] == "list":
-        done = done_runs(camp["table"])
-        for r in ordered(camp, camp["runs"]):
-            print(r["name"], "done" if r["name"] in done else "pending")
-    else:
-        opts = dict(zip(argv[2::2], argv[3::2]))
-        print(cost_line(camp, float(opts.get("--dt", 3.6e-5)), float(opts.get("--us", 0.2))))
-    return 0
-
-
-if __name__ == "__main__":
-    import signal
-    signal.signal(signal.SIGPIPE, signal.SIG_DFL)   # `campaign.py list ... | head`: no traceback
-    sys.exit(main(sys.argv[1:]))

@@ -1,7 +1,7 @@
-# JSON Schema of a campaign definition, study/campaigns/NAME/campaign.yaml (study/workflow/README.md).
+# JSON Schema of a campaign definition, study/campaigns/NAME/campaign.yaml (study/workflow.md).
 # Every scalar is read as text (YAML's BaseLoader): numbers keep the spelling of the
 # definition, which names the runs and packings (0.60 -> phi0.6, 6e-5 stays 6e-5). Each
-# pattern's "message" is what study/workflow/campaign.py says when a value does not match;
+# pattern's "message" is what stribeck_study/campaign.py says when a value does not match;
 # the numeric bounds it says are checked there too.
 $schema: "http://json-schema.org/draft-07/schema#"
 title: campaign definition

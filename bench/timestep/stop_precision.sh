@@ -1,7 +1,7 @@
 #!/bin/bash
-# study/timestep/stop_precision.sh [BUILD]
+# bench/timestep/stop_precision.sh [BUILD]
 # What stopping by precision saves on three points of the phi_c campaign: CH mu0 0.2 on the
-# quick packings of study/timestep/stability_map.sh (phi 0.58, 0.61, 0.64, seed 1; run that first),
+# quick packings of bench/timestep/stability_map.sh (phi 0.58, 0.61, 0.64, seed 1; run that first),
 # strain 0.2 + at most 0.8, each with a fixed window and through the analysis' driver
 # (python3 -m stribeck_analysis until-precise --tol 0.03 --tolZ 0.003, windows from 0.4 to
 # 0.8); CPU times from /usr/bin/time (the driver and its runs), the summaries in the logs

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""Paste the tables of study/timestep/stability_map.py and study/timestep/accuracy_table.py (from their stored
+"""Paste the tables of bench/timestep/stability_map.py and bench/timestep/accuracy_table.py (from their stored
 runs in BUILD, default build) into doc/timestep.md, between its <!-- map-table --> and
 <!-- acc-table --> markers; both scripts also redraw their figures in doc/.
 
-    /usr/bin/python3 study/timestep/timestep_doc.py [BUILD]
+    /usr/bin/python3 bench/timestep/timestep_doc.py [BUILD]
 """
 import os
 import re
@@ -13,9 +13,9 @@ top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))
 def run(args):
     return subprocess.run(['/usr/bin/python3']+args, capture_output=True, text=True, cwd=top).stdout
 build = sys.argv[1] if len(sys.argv) > 1 else 'build'
-m=run(['study/timestep/stability_map.py',build,'--table-only'])
+m=run(['bench/timestep/stability_map.py',build,'--table-only'])
 m='\n'.join(l for l in m.splitlines() if l.startswith('|'))
-a=run(['study/timestep/accuracy_table.py',build])
+a=run(['bench/timestep/accuracy_table.py',build])
 a='\n'.join(l for l in a.splitlines() if l.startswith('|') or l.startswith('(') or l=='')
 a=re.sub(r'\n{3,}','\n\n',a).strip()
 p=top+'/doc/timestep.md'; s=open(p).read()
