@@ -225,6 +225,7 @@ def load(path):
         raise CampaignError(f"{w}run {dup} named twice (a phi listed twice in another spelling?)")
     order = read_order(os.path.join(cdir, doc["order"]), set(names)) if "order" in doc else []
     return dict(name=os.path.basename(cdir), dir=cdir, yaml=yml, table=os.path.join(cdir, "runs.tsv"),
+                rows=os.path.join(cdir, "rows"),
                 quakes=os.path.join(cdir, "quakes.tsv"), definition=doc, runs=runs, scene=scene,
                 prep=prep, keep=doc.get("keep", "none"), restart_every=restart_every,
                 strain=float(doc["strain_transient"]) + float(doc["strain_sample"]), order=order)
@@ -291,9 +292,21 @@ def done_runs(table):
     return {r["run"] for r in read_tsv(table)}
 
 
+def row_file(camp, name):
+    """The row file of a run, ROWS/NAME.tsv: the header of runs.tsv and the run's row (each
+    finished run writes its own; runs.tsv is made of them)."""
+    return os.path.join(camp["rows"], name + ".tsv")
+
+
+def done(camp):
+    """Names of the finished runs: a row file, or a row in runs.tsv (one not yet converted)."""
+    rows = os.listdir(camp["rows"]) if os.path.isdir(camp["rows"]) else []
+    return {f[:-4] for f in rows if f.endswith(".tsv")} | done_runs(camp["table"])
+
+
 def pending(camp):
-    done = done_runs(camp["table"])
-    return [r for r in camp["runs"] if r["name"] not in done]
+    d = done(camp)
+    return [r for r in camp["runs"] if r["name"] not in d]
 
 
 def cost(camp, runs, dt=3.6e-5, us=0.2):

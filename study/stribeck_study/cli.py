@@ -3,6 +3,8 @@ and targets run (``snakemake phic|claims|figures|report|cpu|...``, study/README.
 
 - campaigns: ``check|list|cost DIR`` (a definition checked; its runs, done or pending, in the
   order they run; the pending core-hours);
+- ``rows [DIR...]``: the rows of runs.tsv without a row file (appended by a runner before
+  row files), each into its row file ROWS/RUN.tsv; idempotent (default: every campaign);
 - jobs of a campaign: ``code WORK BUILD``, ``pack DIR WORK PACKS PACKING``, ``run DIR WORK
   PACKS RUN``, ``checkpoint DIR WORK``, ``sync DIR WORK``, ``quakes DIR WORK`` (runs.py);
 - from the committed tables (nothing is run): ``phic`` (study/tables/phic.tsv), ``claims``
@@ -13,6 +15,7 @@ and targets run (``snakemake phic|claims|figures|report|cpu|...``, study/README.
 """
 
 import argparse
+import glob
 import os
 import signal
 import sys
@@ -45,7 +48,7 @@ def _put(path, text):
 def main(argv=None):
     signal.signal(signal.SIGPIPE, signal.SIG_DFL)   # `... list DIR | head`: no traceback
     ap = argparse.ArgumentParser(prog="stribeck_study", description=__doc__.split("\n")[0])
-    ap.add_argument("command", choices=("check", "list", "cost", *JOBS, "phic", "claims", "figures",
+    ap.add_argument("command", choices=("check", "list", "cost", *JOBS, "rows", "phic", "claims", "figures",
                                         "report", "cause", "window-xi", "fig7-u001", "cpu", "sessions"))
     ap.add_argument("args", nargs="*")
     ap.add_argument("--which", choices=("all", "phic", "rheology"), default="all",
@@ -63,7 +66,7 @@ def main(argv=None):
             print(f"campaign {camp['name']}: {len(camp['definition']['materials'])} materials, "
                   f"{len(camp['runs'])} runs, {len(C.pending(camp))} pending (table {camp['table']})")
         elif a.command == "list":
-            done = C.done_runs(camp["table"])
+            done = C.done(camp)
             for r in C.ordered(camp, camp["runs"]):
                 print(r["name"], "done" if r["name"] in done else "pending")
         else:
@@ -76,6 +79,11 @@ def main(argv=None):
             runs.code(*a.args)
         else:
             getattr(runs, {"quakes": "requake"}.get(a.command, a.command))(_campaign(a.args[0]), *a.args[1:])
+        return 0
+    if a.command == "rows":
+        # rows appended to runs.tsv by a runner before row files: each into its row file
+        for d in a.args or sorted(glob.glob(os.path.join(st, "campaigns", "*", "campaign.yaml"))):
+            runs.convert(_campaign(d))
         return 0
     if a.command == "phic":
         raw = tables.phic_raw(a.args or tables.phic_campaigns(TOP))

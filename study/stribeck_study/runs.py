@@ -135,8 +135,8 @@ def analysis(what, params):
 
 
 def append_row(camp, work, name, code_note):
-    """The run's summary row into runs.tsv (last), its quake row into quakes.tsv, its series
-    into series/ (keep: series); then its restart files and checkpoint go."""
+    """The run's summary row into its row file (last), its quake row into quakes.tsv, its
+    series into series/ (keep: series); then its restart files and checkpoint go."""
     params = os.path.join(work, name + ".params")
     header, row = analysis("summary", params)
     if row is None:
@@ -164,12 +164,14 @@ def append_row(camp, work, name, code_note):
                              open(os.path.join(work, f"{name}.{ext}")).read())
             except OSError:
                 die(f"cannot keep the series of {name} in {cdir}/series ({space_note(cdir)})")
-        if name not in C.done_runs(table):
+        rowf = C.row_file(camp, name)
+        if not os.path.exists(rowf):
             commit = open(os.path.join(work, "code", "commit")).read().strip()
             try:
-                append_line(table, f"{name}\t{row.split(chr(9), 1)[1]}\t{commit}{code_note}", header + "\tcode")
+                os.makedirs(camp["rows"], exist_ok=True)
+                put_file(rowf, f"{header}\tcode\n{name}\t{row.split(chr(9), 1)[1]}\t{commit}{code_note}\n")
             except OSError:
-                die(f"cannot add the row of {name} to {table} ({space_note(cdir)}); the table is as it was, "
+                die(f"cannot add the row of {name} to {rowf} ({space_note(cdir)}); runs.tsv is as it was, "
                     f"the run's files are in {work}")
     for f in (f"{work}/{name}.restart", f"{work}/{name}.restart.part", f"{work}/{name}.resume",
               f"{cdir}/resume/{name}.tar.xz"):
@@ -179,7 +181,7 @@ def append_row(camp, work, name, code_note):
 
 def run(camp, work, packs, name):
     r = find_run(camp, name)
-    if name in C.done_runs(camp["table"]):
+    if name in C.done(camp):
         print(f"done already: {name}")
         return
     lmp = lmp_of(os.environ["GS_BUILD"])
@@ -285,7 +287,7 @@ def checkpoint(camp, work):
         os.chmod(tmp, 0o644)
         os.replace(tmp, os.path.join(c, f"{n}.tar.xz"))
         kept += 1
-    done = C.done_runs(camp["table"])
+    done = C.done(camp)
     for f in glob.glob(os.path.join(c, "*.tar.xz")):
         if os.path.basename(f)[:-len(".tar.xz")] in done:
             os.unlink(f)
@@ -297,12 +299,14 @@ def checkpoint(camp, work):
 
 def walltime(camp, work):
     """CAMPAIGN/walltime.tsv: the wall seconds of each finished run (Snakemake's benchmark
-    files of the work folder; rows of runs whose files are gone are kept)."""
+    files, CAMPAIGN/.benchmarks or, of runs before row files, WORK/benchmarks; rows of runs
+    whose files are gone are kept)."""
     path = os.path.join(camp["dir"], "walltime.tsv")
     out = {r["run"]: f"{r['run']}\t{r['wall_s']}" for r in C.read_tsv(path)}
-    done = C.done_runs(camp["table"])
+    done = C.done(camp)
     for r in camp["runs"]:
-        b = C.read_tsv(os.path.join(work, "benchmarks", r["name"] + ".tsv"))
+        b = C.read_tsv(os.path.join(camp["dir"], ".benchmarks", r["name"] + ".tsv")) or \
+            C.read_tsv(os.path.join(work, "benchmarks", r["name"] + ".tsv"))
         if r["name"] in done and b:   # (its cpu_time misses lmp: sampled)
             out[r["name"]] = f"{r['name']}\t{float(b[0]['s']):.1f}"
     if out:
@@ -334,15 +338,16 @@ def sync(camp, work):
     with open(camp["table"] + ".lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         git = lambda *a: subprocess.run(["git", "-C", cdir, *a], capture_output=True, text=True)  # noqa: E731
+        table(camp)
         # the campaign's outputs only (not its locks, nor a .snakemake folder beside them)
-        paths = [p for p in ("runs.tsv", "quakes.tsv", "walltime.tsv", "series", "resume")
+        paths = [p for p in ("rows", "runs.tsv", "quakes.tsv", "walltime.tsv", "series", "resume")
                  if os.path.exists(os.path.join(cdir, p)) or git("ls-files", "--", p).stdout.strip()]
         if paths:
             git("add", "-A", "--", *paths)
         if not paths or git("diff", "--cached", "--quiet", "--", *paths).returncode == 0:
             print(f"campaign {camp['name']}: nothing to commit")
             return
-        rows = len(C.done_runs(camp["table"]))
+        rows = len(C.done(camp))
         ck = len(glob.glob(os.path.join(cdir, "resume", "*.tar.xz")))
         out = git("commit", "-q", "-m", f"campaign {camp['name']}: {rows} of {len(camp['runs'])} rows, "
                   f"checkpoints of {ck} unfinished runs", "--", *paths)
@@ -355,11 +360,12 @@ def requake(camp, work):
     """quakes.tsv anew, one row per run of runs.tsv whose series is still in the work folder,
     by today's quake detector (for when its rule changes); the rows of runs whose series are
     gone are kept. Under the table's lock: it can run while the campaign does."""
-    if not C.done_runs(camp["table"]):
-        die(f"no {camp['table']}")
+    if not C.done(camp):
+        die(f"no rows in {camp['dir']}")
     with open(camp["table"] + ".lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         names = [r["run"] for r in C.read_tsv(camp["table"])]
+        names += sorted(C.done(camp) - set(names))
         params = [os.path.join(work, n + ".params") for n in names if os.path.isfile(os.path.join(work, n + ".params"))]
         if not params:
             die(f"no series of {camp['dir']} in {work}")
@@ -371,3 +377,33 @@ def requake(camp, work):
             new += [ln for ln in open(camp["quakes"]).read().splitlines()[1:] if ln.split("\t", 1)[0] not in have]
         put_file(camp["quakes"], "\n".join(new) + "\n")
     print(f"campaign-quakes: {len(new) - 1} rows in {camp['quakes']} ({len(params)} from series)")
+
+
+def table(camp, text=None):
+    """runs.tsv from the row files: its rows (``text``, default the file's) in their order,
+    then the rows of the row files it lacks, in the order they were written."""
+    lines = (open(camp["table"]).read() if text is None and os.path.isfile(camp["table"]) else text or "").splitlines()
+    have = {ln.split("\t", 1)[0] for ln in lines[1:]}
+    files = glob.glob(os.path.join(camp["rows"], "*.tsv"))
+    new = sorted((f for f in files if os.path.basename(f)[:-4] not in have), key=lambda f: (os.stat(f).st_mtime, f))
+    for f in new:
+        head, row = open(f).read().splitlines()[:2]
+        lines = lines or [head]
+        lines.append(row)
+    if new or text is not None:
+        put_file(camp["table"], "".join(ln + "\n" for ln in lines))
+
+
+def convert(camp):
+    """The rows of runs.tsv that have no row file yet (appended there by a runner before
+    row files) each into its row file; runs.tsv is left as it is. Idempotent."""
+    lines = open(camp["table"]).read().splitlines() if os.path.isfile(camp["table"]) else []
+    made = 0
+    for ln in lines[1:]:
+        f = C.row_file(camp, ln.split("\t", 1)[0])
+        if ln.strip() and not os.path.exists(f):
+            os.makedirs(camp["rows"], exist_ok=True)
+            put_file(f, f"{lines[0]}\n{ln}\n")
+            made += 1
+    print(f"campaign {camp['name']}: {made} row files made, {len(lines[1:]) - made} there")
+

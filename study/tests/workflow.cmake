@@ -1,6 +1,6 @@
-# The study's Snakemake workflow (study/Snakefile; study/tests/workflow.sh says what each
+# The study's Snakemake workflow (study/Snakefile; study/tests/workflow.py says what each
 # case checks). Needs snakemake (scripts/install-deps.sh study).
-set(_wf ${CMAKE_CURRENT_SOURCE_DIR}/workflow.sh)
+set(_wf ${CMAKE_CURRENT_SOURCE_DIR}/workflow.py)
 set(_wf_dir ${CMAKE_CURRENT_BINARY_DIR}/workflow_configs)
 set(_wf_ok "scene: quick\nphi: [0.58, 0.62]\nseeds: [1]\nU: [100]\nstrain_transient: 0.02\nstrain_sample: 0.05\n")
 set(_wf_a "materials:\n  a: {model: ch, mu0: 0.2}\n")
