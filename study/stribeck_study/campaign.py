@@ -21,9 +21,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SCHEMA = os.path.join(HERE, "campaign.schema.yaml")
 NUM = re.compile(r"^[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?$")
 LIST_KEYS = ("phi", "seeds", "U")
-#: grains of a scene (doc/scenes.md; in.prepare makes them), and its atoms with the walls'
+#: grains of a scene (doc/scenes.md; in.prepare makes them; with the walls' a tenth more atoms)
 SCENE_N = {"quick": 500, "paper": 2000}
-SCENE_ATOMS = {"quick": 550, "paper": 2200}
 
 
 class CampaignError(Exception):
@@ -311,8 +310,8 @@ def pending(camp):
 
 def cost(camp, runs, dt=3.6e-5, us=0.2):
     """Core-hours of runs: steps = strain * Z0/phi / (U dt), Z0 = 10.786 cm/phi (both
-    scenes), atoms of the scene (SCENE_ATOMS), us microseconds per atom-step."""
-    atoms = SCENE_ATOMS[camp["scene"]]
+    scenes), atoms of the scene (N and the walls' N / 10), us microseconds per atom-step."""
+    atoms = SCENE_N[camp["scene"]] * 11 // 10
     return sum(camp["strain"] * (10.786 / float(r["phi"])) / (float(r["U"]) * dt) * atoms * us * 1e-6 / 3600
                for r in runs)
 
