@@ -47,7 +47,7 @@ def _put(path, text):
 
 def main(argv=None):
     signal.signal(signal.SIGPIPE, signal.SIG_DFL)   # `... list DIR | head`: no traceback
-    ap = argparse.ArgumentParser(prog="stribeck_study", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="stribeck_study", description=" ".join(__doc__.split("\n\n")[0].split()))
     ap.add_argument("command", choices=("check", "list", "cost", *JOBS, "rows", "phic", "claims", "figures",
                                         "report", "cause", "window-xi", "fig7-u001", "cpu", "sessions"))
     ap.add_argument("args", nargs="*")
