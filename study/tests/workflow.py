@@ -532,7 +532,7 @@ def case_fulltable():
     if rc or f"{CH} had ended before it was stopped: adding its row" not in out:
         fail(f"with space again, the run ran again: {out}")
     if row(straight(), CH) != row(f"{c}/runs.tsv", CH) or row(straight(), SH) != row(f"{c}/runs.tsv", SH):
-        fail("the rows differ from the straight ones")
+        fail(f"the rows differ from the straight ones: {read(f'{c}/runs.tsv')} (straight: {read(straight())}); {out}")
     if not row(f"{c}/quakes.tsv", CH):
         fail(f"no quake row of {CH}")
     ok("with space again the row was added without running again, equal to the straight one")
