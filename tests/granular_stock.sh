@@ -14,6 +14,8 @@
 # omega, torque, %.17g) of both phases must be identical to stock's for absent, inf, big.
 set -u
 lmp=$1 plugin=$2 deck=$3 combo=$4 np=$5 newton=${6:-on}
+# shellcheck source=stock_compare.sh
+. "$(dirname "$0")/stock_compare.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
@@ -36,19 +38,7 @@ for phase in 1 2; do
 done
 
 grep -q "restoring pair style granular/stribeck from restart" inf.2.log || fail "no restart read"
-for phase in 1 2; do
-  lines=$(wc -l < stock.$phase.thermo)
-  [ "$lines" -ge 9 ] || fail "phase $phase: only $lines thermo lines"
-  # the scene has contacts: a pair virial that is not zero
-  awk 'NR>2 && $4 != 0 {n++} END {exit !(n > 0)}' stock.$phase.thermo || fail "no pair virial"
-  for v in absent inf big; do
-    cmp -s stock.$phase.thermo $v.$phase.thermo \
-      || { diff stock.$phase.thermo $v.$phase.thermo | head -4; fail "$v phase $phase: thermo differs"; }
-    cmp -s stock.phase$phase.dump $v.phase$phase.dump \
-      || fail "$v phase $phase: dump differs in $(diff stock.phase$phase.dump $v.phase$phase.dump | grep -c '^<') lines"
-  done
-  cmp -s stock.phase$phase.dump finite.phase$phase.dump && fail "vc 0.05 phase $phase: same as stock"
-done
+compare_with_stock 9 "no pair virial"
 n=$(sed -n 4p stock.phase2.dump)
 echo "ok: $combo on $np rank(s), newton $newton: vc absent, vc inf, vc 1e30 identical to stock pair granular" \
   "(thermo ke and pair virial, dump of x v f omega torque of $n atoms, %.17g; phase 1 and after" \
