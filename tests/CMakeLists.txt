@@ -138,7 +138,28 @@ foreach(np 1 2)
     WORKING_DIRECTORY ${OPT_WORKDIR})
 endforeach()
 set_tests_properties(pair_opt_np1 pair_opt_np2 restart_roundtrip_opt_np1 restart_roundtrip_opt_np2
-  PROPERTIES ENVIRONMENT "${MPI_ENV};GS_LMP=${LMP_EXE}")
+  PROPERTIES ENVIRONMENT "${MPI_ENV};GS_LMP=${LMP_EXE};GS_REFERENCE_LMP=${LMP_EXE}")
+# the same at each width of the opt kernel (GRANULAR_STRIBECK_LANES, tests/lanes.sh; the
+# tests above run the width the kernel picks for this CPU); skipped where the CPU lacks it
+foreach(w 1 2 4 8)
+  add_test(NAME pair_opt_np1_lanes${w}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lanes.sh ${w} $<TARGET_FILE:test_pair_opt>)
+  add_test(NAME pair_opt_np2_lanes${w}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lanes.sh ${w} ${MPIEXEC_PROGRAM} -np 2
+            $<TARGET_FILE:test_pair_opt> --gtest_filter=OptPacking.*:OptVariants.*:OptRestart.*)
+  set(_lanes_tests pair_opt_np1_lanes${w} pair_opt_np2_lanes${w})
+  foreach(np 1 2)
+    file(MAKE_DIRECTORY ${OPT_WORKDIR}/lanes${w})
+    add_test(NAME restart_roundtrip_opt_np${np}_lanes${w}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lanes.sh ${w}
+              ${CMAKE_CURRENT_SOURCE_DIR}/restart_roundtrip.sh
+              ${CMAKE_CURRENT_SOURCE_DIR}/lmp_sf_opt.sh ${PLUGIN} ${EXAMPLES} ${np}
+      WORKING_DIRECTORY ${OPT_WORKDIR}/lanes${w})
+    list(APPEND _lanes_tests restart_roundtrip_opt_np${np}_lanes${w})
+  endforeach()
+  set_tests_properties(${_lanes_tests} PROPERTIES SKIP_RETURN_CODE 77
+    ENVIRONMENT "${MPI_ENV};GS_LMP=${LMP_EXE};GS_REFERENCE_LMP=${LMP_EXE}")
+endforeach()
 
 # pair granular/stribeck (issue 22)
 include(${CMAKE_CURRENT_SOURCE_DIR}/granular.cmake)

@@ -2,7 +2,8 @@
 // gran/hertz/history at Vc = inf) in a dense sheared packing, for every compile-time
 // variant it has (newton on/off, energy/virial tallied or not, gamma_t = 0 or not,
 // Vc = inf or finite, fix freeze or not); selected by "suffix opt" and "-sf opt"; restart
-// files and compute pair name it as LAMMPS names suffixed styles
+// files and compute pair name it as LAMMPS names suffixed styles.  With
+// GRANULAR_STRIBECK_LANES set (tests/lanes.sh), the opt runs must use that width.
 #include "lammps_fixture.h"
 
 #include "force.h"
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <mpi.h>
 
 using namespace gstest;
@@ -24,6 +26,25 @@ static const std::string OPT = "gran/hertz/history/stribeck/opt";
 static std::string pair_style_of(LammpsRun &lmp)
 {
   return ((LAMMPS_NS::LAMMPS *) lmp.handle)->force->pair_style;
+}
+
+// the width of the opt kernel that ran: GRANULAR_STRIBECK_LANES where it is set, else one
+// of 1, 2, 4, 8 (4 or 8 on a CPU with AVX2)
+static void expect_forced_lanes(LammpsRun &lmp)
+{
+  int dim;
+  auto lanes = (int *) ((LAMMPS_NS::LAMMPS *) lmp.handle)->force->pair->extract("lanes", dim);
+  ASSERT_NE(lanes, nullptr);
+  const char *env = getenv("GRANULAR_STRIBECK_LANES");
+  if (env && *env) {
+    EXPECT_EQ(*lanes, atoi(env));
+  } else {
+    EXPECT_TRUE(*lanes == 1 || *lanes == 2 || *lanes == 4 || *lanes == 8) << *lanes;
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (__builtin_cpu_supports("avx2")) EXPECT_GE(*lanes, 4);
+    if (__builtin_cpu_supports("avx512f")) EXPECT_EQ(*lanes, 8);
+#endif
+  }
 }
 
 struct RunResult : AtomState {
@@ -56,6 +77,7 @@ static RunResult run_packing(const std::string &tag, bool opt,
     res.press = lmp.thermo("press");
     res.pxz = lmp.thermo("pxz");
     res.pzz = lmp.thermo("pzz");
+    if (opt) expect_forced_lanes(lmp);
   }
   res.thermo = thermo_lines(log);
   return res;

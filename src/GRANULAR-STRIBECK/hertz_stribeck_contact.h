@@ -9,17 +9,14 @@
 #include "stribeck_friction.h"
 
 #include <cmath>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace LAMMPS_NS {
 namespace GranularStribeck {
 
 /* ----------------------------------------------------------------------
    One contact of gran/hertz/history/stribeck, written once for every loop that computes
-   it: the exact compute() and single(), the opt variant (one contact, or two in the lanes
-   of a vector register) and the /omp variant.  The operations and their order are those of
+   it: the exact compute() and single(), the opt variant (one contact, or 2, 4 or 8 in the
+   lanes of a vector register) and the /omp variant.  The operations and their order are those of
    stock PairGranHertzHistory::compute() (LAMMPS 4Feb2025), so results are stock's digit for
    digit at vc = inf; the cap uses stribeck_mu() instead of xmu.
 
@@ -70,13 +67,13 @@ struct HertzSettings {
 
 template <class T> struct Lanes {
   static constexpr int n = sizeof(T) / sizeof(double);
-  static double get(const T &a, int l) { return a[l]; }
-  static void set(T &a, int l, double x) { a[l] = x; }
+  static GS_INLINE double get(const T &a, int l) { return a[l]; }
+  static GS_INLINE void set(T &a, int l, double x) { a[l] = x; }
 };
 template <> struct Lanes<double> {
   static constexpr int n = 1;
-  static double get(double a, int) { return a; }
-  static void set(double &a, int, double x) { a = x; }
+  static GS_INLINE double get(double a, int) { return a; }
+  static GS_INLINE void set(double &a, int, double x) { a = x; }
 };
 
 GS_INLINE double vsqrt(double a)
@@ -88,29 +85,73 @@ GS_INLINE double vabs(double a)
   return fabs(a);
 }
 
-// two contacts in the two lanes of a vector register (GCC and Clang vector extensions;
-// SSE2 on x86-64): lane-wise IEEE operations, the same results as scalar ones
+// contacts in the lanes of a vector register (GCC and Clang vector extensions): LaneVec<W>
+// is the vector of W doubles (W = 2, 4, 8; LaneVec<1> is double).  Lane-wise IEEE
+// operations give the results of scalar ones; the kernel compiled for a wider instruction
+// set (target attributes, pair_gran_hertz_history_stribeck_opt.cpp) does the same
+// operations, in registers of that width.  sqrt and fabs lane by lane: with
+// -fno-math-errno (cmake/BuildFlags.cmake) the compiler makes one sqrtpd / andpd of them
+
+template <int W> struct LaneVec;
+template <> struct LaneVec<1> {
+  typedef double type;
+};
 
 #if defined(__GNUC__)
 #define GS_CONTACT_LANES 1
 typedef double v2d __attribute__((vector_size(16)));
-typedef long long v2l __attribute__((vector_size(16)));
-GS_INLINE v2d vsqrt(v2d a)
+typedef double v4d __attribute__((vector_size(32)));
+typedef double v8d __attribute__((vector_size(64)));
+template <> struct LaneVec<2> {
+  typedef v2d type;
+};
+template <> struct LaneVec<4> {
+  typedef v4d type;
+};
+template <> struct LaneVec<8> {
+  typedef v8d type;
+};
+template <class T> GS_INLINE T vsqrt(T a)
 {
-#if defined(__SSE2__)
-  return (v2d) _mm_sqrt_pd((__m128d) a);
-#else
-  return v2d{sqrt(a[0]), sqrt(a[1])};
-#endif
+  T r;
+  for (int l = 0; l < Lanes<T>::n; l++) r[l] = __builtin_sqrt(a[l]);
+  return r;
 }
-GS_INLINE v2d vabs(v2d a)
+template <class T> GS_INLINE T vabs(T a)
 {
-  const v2l mask = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
-  return (v2d) ((v2l) a & mask);
+  T r;
+  for (int l = 0; l < Lanes<T>::n; l++) r[l] = __builtin_fabs(a[l]);
+  return r;
 }
 #else
 #define GS_CONTACT_LANES 0
 #endif
+
+// a comparison of doubles gives a bool, of vectors a vector of 0 / -1 per lane: whether it
+// holds in some lane, in all lanes (one test of the vector, before a loop over the lanes)
+
+GS_INLINE bool any_lane(bool m)
+{
+  return m;
+}
+GS_INLINE bool all_lanes(bool m)
+{
+  return m;
+}
+template <class M> GS_INLINE bool any_lane(M m)
+{
+  static_assert(sizeof(M) >= 2 * sizeof(long long), "a vector comparison");
+  long long r = 0;
+  for (int l = 0; l < (int) (sizeof(M) / sizeof(long long)); l++) r |= m[l];
+  return r != 0;
+}
+template <class M> GS_INLINE bool all_lanes(M m)
+{
+  static_assert(sizeof(M) >= 2 * sizeof(long long), "a vector comparison");
+  long long r = -1;
+  for (int l = 0; l < (int) (sizeof(M) / sizeof(long long)); l++) r &= m[l];
+  return r != 0;
+}
 
 // Hertz factor sqrt(delta Reff) and the effective mass (before rigid bodies and freeze)
 
@@ -218,11 +259,10 @@ GS_INLINE void contact_tangential(const HertzSettings &s, Contact<T> &c, T s1, T
   c.fn = s.xmu * vabs(c.ccel * c.r);
   if (STRIBECK) {
     const T vrelsq = c.vtr1 * c.vtr1 + c.vtr2 * c.vtr2 + c.vtr3 * c.vtr3;
-    for (int l = 0; l < Lanes<T>::n; l++)
-      if (!(Lanes<T>::get(vrelsq, l) <= s.vcsq_lo))
-        Lanes<T>::set(c.fn, l,
-                      stribeck_mu(s.xmu, s.vc, sqrt(Lanes<T>::get(vrelsq, l))) *
-                          fabs(Lanes<T>::get(c.ccel, l) * Lanes<T>::get(c.r, l)));
+    if (all_lanes(vrelsq <= s.vcsq_lo)) return;    // every lane surely at mu0
+    // computed in all lanes, taken in those not surely at mu0
+    const T fn_mu = stribeck_mu(s.xmu, s.vc, vsqrt(vrelsq)) * vabs(c.ccel * c.r);
+    c.fn = (vrelsq <= s.vcsq_lo) ? c.fn : fn_mu;
   }
 }
 
@@ -248,6 +288,8 @@ GS_INLINE void contact_cap(const HertzSettings &s, Contact<T> &c, T shrsq, T &s1
 {
   const T fsq = c.fs1 * c.fs1 + c.fs2 * c.fs2 + c.fs3 * c.fs3;
   const T fnsq_lo = c.fn * c.fn * CAPMARGIN;
+  // the test of over_cap() on all lanes at once: mostly no lane is near the cap
+  if (!any_lane(fsq > fnsq_lo) && !any_lane(fnsq_lo < TINY)) return;
   for (int l = 0; l < Lanes<T>::n; l++) {
     double fs = 0.0;
     const double fn = Lanes<T>::get(c.fn, l);

@@ -22,20 +22,34 @@
      changes and the history of a neighbour only zeroed when it stops touching, since
      FixNeighHistory::post_neighbor() and this loop keep touch == 0 => history == 0 (stock
      rewrites the flag and three zeros for every non-touching neighbour on every step)
-   - pass 2 computes the contacts of the block two at a time (vector lanes), whatever
-     atoms I they belong to (no set-up per atom, no odd contact left per atom); forces and
+   - pass 2 computes the contacts of the block W at a time (W = 1, 2, 4, 8 vector lanes),
+     whatever atoms I they belong to (no set-up per atom); the last vector of a block is
+     filled up with copies of its last contact, computed and not stored; forces and
      torques are added to the atoms lane by lane in contact order, as in the stock loop;
      energy and virial tallied per contact in the order of the stock loop
+   - one kernel, a template on W, compiled (target attributes) for the x86-64 baseline
+     (W = 1, 2), AVX2 (W = 4, 8) and AVX-512F (W = 8); init_style() picks the widest the
+     CPU has (GRANULAR_STRIBECK_LANES forces a width).  -ffp-contract=off holds in the
+     target functions too (AVX-512F brings FMA): no a*b+c is fused, so every width does
+     the same roundings
    - per contact, 64-bit offsets of atoms i and j computed once for every gather and
-     update; the two-lane gathers as movsd + movhpd
+     update
    - flat, restrict-qualified per-atom arrays, the settings as local constants
    The profile and what each of these saves: doc/benchmarks.md.
    Systems with special bonds (atom->molecular) or a fix rigid use the exact compute().
 ------------------------------------------------------------------------- */
 
+// vectors wider than the baseline's registers are passed between functions only inside the
+// target functions (everything is inlined there); GCC's note on their ABI does not apply
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 #include "pair_gran_hertz_history_stribeck_opt.h"
 
 #include "atom.h"
+#include "comm.h"
+#include "error.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
@@ -43,53 +57,60 @@
 #include "update.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+
+// x86-64 with GCC or Clang: kernels for AVX2 and AVX-512F besides the baseline one,
+// chosen at run time; elsewhere the baseline kernel (1 or 2 lanes) only
+#if GS_CONTACT_LANES && defined(__x86_64__) && defined(__GNUC__)
+#define GS_X86_KERNELS 1
+#define GS_TARGET_AVX2 __attribute__((target("avx2")))
+#define GS_TARGET_AVX512 __attribute__((target("avx512f")))
+#else
+#define GS_X86_KERNELS 0
+#endif
+
 
 using namespace LAMMPS_NS;
 using namespace GranularStribeck;
 
-// loads and stores of one contact (T = double) or of two (T = v2d, the lanes): seq from
+// loads of one contact (T = double) or of one per lane (T = LaneVec<W>::type): seq from
 // the contact buffer, at from a per-atom array at the lanes' offsets o, ptr from the
 // lanes' shear histories
 
 namespace {
-template <class T> struct Mem;
-template <> struct Mem<double> {
-  static double seq(const double *p) { return *p; }
-  static double at(const double *a, const long *o, int off) { return a[o[0] + off]; }
-  static double ptr(double *const *p, int off) { return p[0][off]; }
-  static void ptrput(double *const *p, int off, double x) { p[0][off] = x; }
-};
-#if GS_CONTACT_LANES
-template <> struct Mem<v2d> {
-  static v2d seq(const double *p)
+template <class T> struct Mem {
+  static GS_INLINE T seq(const double *p)
   {
-    v2d a;
+    T a;
     memcpy(&a, p, sizeof(a));
     return a;
   }
-  static v2d at(const double *a, const long *o, int off)
+  static GS_INLINE T at(const double *a, const long *o, int off)
   {
-#if defined(__SSE2__)
-    return (v2d) _mm_loadh_pd(_mm_load_sd(a + o[0] + off), a + o[1] + off);
-#else
-    return v2d{a[o[0] + off], a[o[1] + off]};
-#endif
+    T r;
+    for (int l = 0; l < Lanes<T>::n; l++) r[l] = a[o[l] + off];
+    return r;
   }
-  static v2d ptr(double *const *p, int off) { return v2d{p[0][off], p[1][off]}; }
-  static void ptrput(double *const *p, int off, v2d x)
+  static GS_INLINE T ptr(double *const *p, int off)
   {
-    p[0][off] = x[0];
-    p[1][off] = x[1];
+    T r;
+    for (int l = 0; l < Lanes<T>::n; l++) r[l] = p[l][off];
+    return r;
   }
 };
-#endif
+template <> struct Mem<double> {
+  static GS_INLINE double seq(const double *p) { return *p; }
+  static GS_INLINE double at(const double *a, const long *o, int off) { return a[o[0] + off]; }
+  static GS_INLINE double ptr(double *const *p, int off) { return p[0][off]; }
+};
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairGranHertzHistoryStribeckOpt::PairGranHertzHistoryStribeckOpt(LAMMPS *lmp) :
-  PairGranHertzHistoryStribeck(lmp), contact_buffer(new Contacts)
+  PairGranHertzHistoryStribeck(lmp), contact_buffer(new Contacts), kernel(BASE_1), lanes(1),
+  kernel_isa("scalar"), kernel_logged(false)
 {
 }
 
@@ -99,6 +120,75 @@ PairGranHertzHistoryStribeckOpt::~PairGranHertzHistoryStribeckOpt()
 {
   if (copymode) return;
   delete contact_buffer;
+}
+
+/* ----------------------------------------------------------------------
+   the kernel: the widest lanes the CPU has, or GRANULAR_STRIBECK_LANES = 1, 2, 4 or 8
+   (tests run each; 8 on a CPU with AVX2 but not AVX-512F runs the 8-lane kernel in AVX2
+   code, two registers per vector)
+------------------------------------------------------------------------- */
+
+void PairGranHertzHistoryStribeckOpt::choose_kernel()
+{
+#if GS_X86_KERNELS
+  __builtin_cpu_init();
+  const bool avx2 = __builtin_cpu_supports("avx2");
+  const bool avx512 = __builtin_cpu_supports("avx512f");
+#else
+  const bool avx2 = false, avx512 = false;
+#endif
+  int want = avx512 ? 8 : avx2 ? 4 : (GS_CONTACT_LANES ? 2 : 1);
+  const char *env = getenv("GRANULAR_STRIBECK_LANES");
+  if (env && *env) {
+    want = utils::inumeric(FLERR, env, false, lmp);
+    if (want != 1 && want != 2 && want != 4 && want != 8)
+      error->all(FLERR, "GRANULAR_STRIBECK_LANES={}: must be 1, 2, 4 or 8", env);
+    if ((want == 2 && !GS_CONTACT_LANES) || (want >= 4 && !avx2))
+      error->all(FLERR, "GRANULAR_STRIBECK_LANES={}: {} lanes need {}, which this {} lacks",
+                 env, want, want == 2 ? "GCC or Clang vector extensions" : "AVX2",
+                 want == 2 ? "build" : "CPU");
+  }
+  lanes = want;
+  switch (want) {
+    case 8:
+      kernel = avx512 ? AVX512_8 : AVX2_8;
+      kernel_isa = avx512 ? "AVX-512F" : "AVX2, the CPU has no AVX-512F";
+      break;
+    case 4:
+      kernel = AVX2_4;
+      kernel_isa = "AVX2";
+      break;
+    case 2:
+      kernel = BASE_2;
+      kernel_isa = GS_X86_KERNELS ? "SSE2" : "vector extensions";
+      break;
+    default:
+      kernel = BASE_1;
+      kernel_isa = "scalar";
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranHertzHistoryStribeckOpt::init_style()
+{
+  PairGranHertzHistoryStribeck::init_style();
+  choose_kernel();
+  if (!kernel_logged && comm->me == 0)
+    utils::logmesg(lmp, "{}: contacts {} at a time ({})\n", force->pair_style, lanes,
+                   kernel_isa);
+  kernel_logged = true;
+}
+
+/* ----------------------------------------------------------------------
+   "lanes": the width of the kernel compute() runs (an int), for the tests
+------------------------------------------------------------------------- */
+
+void *PairGranHertzHistoryStribeckOpt::extract(const char *str, int &dim)
+{
+  dim = 0;
+  if (strcmp(str, "lanes") == 0) return (void *) &lanes;
+  return PairGranHertzHistoryStribeck::extract(str, dim);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -120,6 +210,37 @@ void PairGranHertzHistoryStribeckOpt::compute(int eflag, int vflag)
   eval_range(0, list->inum, atom->f, atom->torque, *contact_buffer, nullptr);
 }
 
+/* ----------------------------------------------------------------------
+   the kernel in code for the baseline, AVX2, AVX-512F: eval() inlined into each.  Defined
+   before eval_range() calls them: GCC drops a target attribute on a template defined
+   after its first use (the code would then be baseline code)
+------------------------------------------------------------------------- */
+
+template <int W, int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
+void PairGranHertzHistoryStribeckOpt::eval_base(int iifrom, int iito, double **f,
+                                                double **torque, Contacts &cb, void *thr)
+{
+  eval<W, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(iifrom, iito, f, torque, cb, thr);
+}
+
+#if GS_X86_KERNELS
+template <int W, int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
+GS_TARGET_AVX2 void PairGranHertzHistoryStribeckOpt::eval_avx2(int iifrom, int iito, double **f,
+                                                               double **torque, Contacts &cb,
+                                                               void *thr)
+{
+  eval<W, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(iifrom, iito, f, torque, cb, thr);
+}
+
+template <int W, int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
+GS_TARGET_AVX512 void PairGranHertzHistoryStribeckOpt::eval_avx512(int iifrom, int iito,
+                                                                   double **f, double **torque,
+                                                                   Contacts &cb, void *thr)
+{
+  eval<W, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(iifrom, iito, f, torque, cb, thr);
+}
+#endif
+
 /* ---------------------------------------------------------------------- */
 
 void PairGranHertzHistoryStribeckOpt::eval_range(int iifrom, int iito, double **f,
@@ -127,36 +248,44 @@ void PairGranHertzHistoryStribeckOpt::eval_range(int iifrom, int iito, double **
 {
   const int tdamp = (gammat != 0.0);
   const int stribeck = !(std::isinf(vc) && vc > 0.0);
-#define GS_EVAL(NP, EV, TD, ST) eval<NP, EV, TD, ST>(iifrom, iito, f, torque, cb, thr)
-  if (force->newton_pair) {
-    if (evflag) {
-      if (tdamp) stribeck ? GS_EVAL(1,1,1,1) : GS_EVAL(1,1,1,0);
-      else stribeck ? GS_EVAL(1,1,0,1) : GS_EVAL(1,1,0,0);
-    } else {
-      if (tdamp) stribeck ? GS_EVAL(1,0,1,1) : GS_EVAL(1,0,1,0);
-      else stribeck ? GS_EVAL(1,0,0,1) : GS_EVAL(1,0,0,0);
-    }
-  } else {
-    if (evflag) {
-      if (tdamp) stribeck ? GS_EVAL(0,1,1,1) : GS_EVAL(0,1,1,0);
-      else stribeck ? GS_EVAL(0,1,0,1) : GS_EVAL(0,1,0,0);
-    } else {
-      if (tdamp) stribeck ? GS_EVAL(0,0,1,1) : GS_EVAL(0,0,1,0);
-      else stribeck ? GS_EVAL(0,0,0,1) : GS_EVAL(0,0,0,0);
-    }
+  const int newton_pair = force->newton_pair;
+#define GS_EVAL(FN, W, NP, EV, TD, ST) FN<W, NP, EV, TD, ST>(iifrom, iito, f, torque, cb, thr)
+#define GS_EVAL_TS(FN, W, NP, EV)                                                      \
+  if (tdamp) stribeck ? GS_EVAL(FN, W, NP, EV, 1, 1) : GS_EVAL(FN, W, NP, EV, 1, 0);  \
+  else stribeck ? GS_EVAL(FN, W, NP, EV, 0, 1) : GS_EVAL(FN, W, NP, EV, 0, 0)
+#define GS_EVAL_ALL(FN, W)                                                             \
+  if (newton_pair) {                                                                   \
+    if (evflag) { GS_EVAL_TS(FN, W, 1, 1); } else { GS_EVAL_TS(FN, W, 1, 0); }         \
+  } else {                                                                             \
+    if (evflag) { GS_EVAL_TS(FN, W, 0, 1); } else { GS_EVAL_TS(FN, W, 0, 0); }         \
   }
+  switch (kernel) {
+#if GS_X86_KERNELS
+    case AVX512_8: GS_EVAL_ALL(eval_avx512, 8); break;
+    case AVX2_8: GS_EVAL_ALL(eval_avx2, 8); break;
+    case AVX2_4: GS_EVAL_ALL(eval_avx2, 4); break;
+#endif
+#if GS_CONTACT_LANES
+    case BASE_2: GS_EVAL_ALL(eval_base, 2); break;
+#endif
+    default: GS_EVAL_ALL(eval_base, 1);
+  }
+#undef GS_EVAL_ALL
+#undef GS_EVAL_TS
 #undef GS_EVAL
 }
 
+
 /* ----------------------------------------------------------------------
-   pass 2 for the contacts k (T = double) or k, k+1 (T = v2d) of the block, whatever atoms
-   I they belong to: the contact of the exact compute(); forces and torques are added to
-   the atoms lane by lane in contact order, as the stock loop adds them
+   pass 2 for the contacts k (T = double) or k .. k+W-1 (T = LaneVec<W>::type) of the
+   block, whatever atoms I they belong to: the contact of the exact compute(); the first
+   m lanes are stored (the others repeat a contact): history, and forces and torques
+   added to the atoms lane by lane in contact order, as the stock loop adds them
 ------------------------------------------------------------------------- */
 
 template <class T, int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
 GS_INLINE void PairGranHertzHistoryStribeckOpt::contacts(const HertzSettings &s, const Block &b,
-                                                         const Contacts &cb, int k,
+                                                         const Contacts &cb, int k, int m,
                                                          int shearupdate, void *thr)
 {
   const double *_noalias const v = b.v;
@@ -213,15 +342,18 @@ GS_INLINE void PairGranHertzHistoryStribeckOpt::contacts(const HertzSettings &s,
   const T shrsq = contact_history<TDAMP>(s, c, shearupdate, s1, s2, s3);
   contact_tangential<TDAMP, STRIBECK>(s, c, s1, s2, s3);
   contact_cap<TDAMP>(s, c, shrsq, s1, s2, s3);
-  Mem<T>::ptrput(csh + k, 0, s1);
-  Mem<T>::ptrput(csh + k, 1, s2);
-  Mem<T>::ptrput(csh + k, 2, s3);
+  for (int l = 0; l < m; l++) {
+    double *const sh = csh[k+l];
+    sh[0] = Lanes<T>::get(s1, l);
+    sh[1] = Lanes<T>::get(s2, l);
+    sh[2] = Lanes<T>::get(s3, l);
+  }
 
   T fx, fy, fz, tor1, tor2, tor3;
   contact_force(c, fx, fy, fz, tor1, tor2, tor3);
   const T ti1 = radi*tor1, ti2 = radi*tor2, ti3 = radi*tor3;
   const T tj1 = radj*tor1, tj2 = radj*tor2, tj3 = radj*tor3;
-  for (int l = 0; l < n; l++) {
+  for (int l = 0; l < m; l++) {
     double *const fi = f + oi[l];
     double *const ti = torque + oi[l];
     fi[0] += Lanes<T>::get(fx, l);
@@ -242,7 +374,7 @@ GS_INLINE void PairGranHertzHistoryStribeckOpt::contacts(const HertzSettings &s,
     }
   }
   if (EVFLAG) {
-    for (int l = 0; l < Lanes<T>::n; l++) {
+    for (int l = 0; l < m; l++) {
       double evdwl = 0.0;
       if (eflag_either) {
         const double sh[3] = {Lanes<T>::get(s1, l), Lanes<T>::get(s2, l), Lanes<T>::get(s3, l)};
@@ -258,9 +390,9 @@ GS_INLINE void PairGranHertzHistoryStribeckOpt::contacts(const HertzSettings &s,
 
 /* ---------------------------------------------------------------------- */
 
-template <int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
-void PairGranHertzHistoryStribeckOpt::eval(int iifrom, int iito, double **f, double **torque,
-                                           Contacts &cb, void *thr)
+template <int W, int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
+GS_INLINE void PairGranHertzHistoryStribeckOpt::eval(int iifrom, int iito, double **f,
+                                                     double **torque, Contacts &cb, void *thr)
 {
   const double *_noalias const x = atom->x[0];
   const double *_noalias const radius = atom->radius;
@@ -275,7 +407,7 @@ void PairGranHertzHistoryStribeckOpt::eval(int iifrom, int iito, double **f, dou
   double **const firstshear = fix_history->firstvalue;
 
   // blocks of atoms I with at most CAP neighbours: pass 1 finds the contacts of the block,
-  // pass 2 computes them, two at a time (independent of each other, whatever atoms I they
+  // pass 2 computes them, W at a time (independent of each other, whatever atoms I they
   // belong to); an atom with more neighbours than CAP goes through the exact loop
 
   const Block b{atom->v[0], atom->omega[0], f[0], torque[0], radius, atom->rmass,
@@ -346,15 +478,27 @@ void PairGranHertzHistoryStribeckOpt::eval(int iifrom, int iito, double **f, dou
     }
     if (ncontact == 0) continue;
 
-    // pass 2
+    // pass 2; the last vector filled up with copies of the last contact, computed and not
+    // stored (no scalar remainder: a block has some tens of contacts)
 
+    typedef typename LaneVec<W>::type T;
     int k = 0;
-#if GS_CONTACT_LANES
-    for (; k + 1 < ncontact; k += 2)
-      contacts<v2d, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(s, b, cb, k, shearupdate, thr);
-#endif
-    for (; k < ncontact; k++)
-      contacts<double, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(s, b, cb, k, shearupdate, thr);
+    for (; k + W <= ncontact; k += W)
+      contacts<T, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(s, b, cb, k, W, shearupdate, thr);
+    if (W > 1 && k < ncontact) {
+      const int last = ncontact - 1;
+      for (int l = ncontact; l < k + W; l++) {
+        cj[l] = cj[last];
+        ci[l] = ci[last];
+        csh[l] = csh[last];
+        crsq[l] = crsq[last];
+        cdx[l] = cdx[last];
+        cdy[l] = cdy[last];
+        cdz[l] = cdz[last];
+      }
+      contacts<T, NEWTON_PAIR, EVFLAG, TDAMP, STRIBECK>(s, b, cb, k, ncontact - k, shearupdate,
+                                                        thr);
+    }
   }
 }
 

@@ -31,18 +31,31 @@ class PairGranHertzHistoryStribeckOpt : public PairGranHertzHistoryStribeck {
   PairGranHertzHistoryStribeckOpt(class LAMMPS *);
   ~PairGranHertzHistoryStribeckOpt() override;
   void compute(int, int) override;
+  void init_style() override;
+  void *extract(const char *, int &) override;
   double memory_usage() override;
 
  protected:
   // the contacts of a block of atoms I (at most CAP neighbours): atoms j and i, shear
-  // history, rsq, del x y z; one object, so that one pointer reaches all its arrays
-  static constexpr int CAP = 256;
+  // history, rsq, del x y z; one object, so that one pointer reaches all its arrays.
+  // MAXLANES more entries: the last vector of a block is filled up with copies of its
+  // last contact
+  static constexpr int CAP = 256, MAXLANES = 8;
   struct Contacts {
-    int cj[CAP], ci[CAP];
-    double *csh[CAP];
-    double rsq[CAP], dx[CAP], dy[CAP], dz[CAP];
+    int cj[CAP + MAXLANES], ci[CAP + MAXLANES];
+    double *csh[CAP + MAXLANES];
+    double rsq[CAP + MAXLANES], dx[CAP + MAXLANES], dy[CAP + MAXLANES], dz[CAP + MAXLANES];
   };
   Contacts *contact_buffer;
+
+  // the kernel compute() runs: the contacts 1, 2, 4 or 8 at a time (lanes), in code for
+  // the x86-64 baseline, AVX2 or AVX-512F (kernel); chosen in init_style(): the widest
+  // the CPU has, or the width in the environment variable GRANULAR_STRIBECK_LANES
+  enum Kernel { BASE_1, BASE_2, AVX2_4, AVX2_8, AVX512_8 };
+  int kernel, lanes;
+  const char *kernel_isa;
+  bool kernel_logged;
+  void choose_kernel();
 
   // the per-atom arrays and the freeze group bit, as locals of eval()
   struct Block {
@@ -70,11 +83,20 @@ class PairGranHertzHistoryStribeckOpt : public PairGranHertzHistoryStribeck {
     ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
   }
 
-  template <int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
+  // eval<W, ...>: the kernel with W lanes, inlined into one function per instruction set
+  // (eval_base, eval_avx2, eval_avx512: the same code in registers of that width)
+  template <int W, int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
   void eval(int iifrom, int iito, double **f, double **torque, Contacts &cb, void *thr);
+  template <int W, int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
+  void eval_base(int iifrom, int iito, double **f, double **torque, Contacts &cb, void *thr);
+  template <int W, int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
+  void eval_avx2(int iifrom, int iito, double **f, double **torque, Contacts &cb, void *thr);
+  template <int W, int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
+  void eval_avx512(int iifrom, int iito, double **f, double **torque, Contacts &cb, void *thr);
+  // the contacts k .. k+W-1 of the block, of which the first m are stored
   template <class T, int NEWTON_PAIR, int EVFLAG, int TDAMP, int STRIBECK>
-  void contacts(const GranularStribeck::HertzSettings &, const Block &, const Contacts &, int,
-                int, void *thr);
+  void contacts(const GranularStribeck::HertzSettings &, const Block &, const Contacts &, int k,
+                int m, int shearupdate, void *thr);
 };
 
 }    // namespace LAMMPS_NS

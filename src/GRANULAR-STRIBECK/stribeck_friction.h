@@ -20,7 +20,8 @@ namespace GranularStribeck {
    mu is continuous at vt = vc; on the weakening branch mu(vt)*vt = mu0*vc is constant.
 ------------------------------------------------------------------------- */
 
-inline double stribeck_mu(double mu0, double vc, double vt)
+// T: double, or a GCC vector of doubles (the opt kernel's lanes: lane by lane the same)
+template <class T> inline T stribeck_mu(double mu0, double vc, T vt)
 {
   return (vt <= vc) ? mu0 : mu0 * vc / vt;
 }
