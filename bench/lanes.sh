@@ -10,7 +10,8 @@
 # same repeat, the median over the repeats (min-max beside it).  Nothing is paused and no
 # priority changed: on a shared machine say the load.  Packings and sheared states are
 # made once and kept in BUILD/bench (as bench.sh keeps them; PRESHEAR steps, default 10000).
-#   REPEATS (5), SIZES (2000), WIDTHS (those this CPU runs), STEPS (4e7 atom-steps / N).
+#   REPEATS (5), SIZES (2000), WIDTHS (those this CPU runs), STEPS (1e7 atom-steps / N),
+#   BASE (the other variants: "ch sh_inf sh_0.06"; stock ch is the reference, always run).
 set -euo pipefail
 build=$(cd "${1:-build}" && pwd)
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -49,10 +50,10 @@ preshear() {  # preshear N STYLE -> packings/lanesN_STYLE.restart
     -var nsteps 0 -var out "$out"
 }
 
-results=$work/lanes/results.txt
+results=$work/lanes/results.N${sizes// /_}.txt
 : > "$results"
 timed() {  # timed N VARIANT REPEAT: one run; appends N variant wall cpu% pair% neigh% ...
-  local n=$1 v=$2 r=$3 log=lanes/log.$1.$2.$3 st=$((40000000 / $1))
+  local n=$1 v=$2 r=$3 log=lanes/log.$1.$2.$3 st=$((10000000 / $1))
   [ -n "${STEPS:-}" ] && st=$STEPS
   local args=(-var pair sh -sf opt) state=packings/lanes${n}_sh.restart w=
   case $v in
@@ -80,7 +81,8 @@ timed() {  # timed N VARIANT REPEAT: one run; appends N variant wall cpu% pair% 
 }
 
 prepare
-variants="ch sh_inf sh_0.06"
+variants="ch ${BASE-sh_inf sh_0.06}"
+variants=${variants/ch ch/ch}
 for w in $WIDTHS; do variants="$variants opt_inf_w$w opt_0.06_w$w"; done
 for n in $sizes; do
   preshear "$n" ch
