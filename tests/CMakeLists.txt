@@ -128,7 +128,7 @@ target_compile_definitions(test_pair_opt PRIVATE GS_PLUGIN="${PLUGIN}" GS_EXAMPL
 add_dependencies(test_pair_opt granularstribeckplugin)
 add_test(NAME pair_opt_np1 COMMAND test_pair_opt)
 add_test(NAME pair_opt_np2
-  COMMAND ${MPIEXEC_PROGRAM} -np 2 $<TARGET_FILE:test_pair_opt> --gtest_filter=OptPacking.*:OptVariants.*:OptRestart.*)
+  COMMAND ${MPIEXEC_PROGRAM} -np 2 $<TARGET_FILE:test_pair_opt> --gtest_filter=*OptPacking.*:OptVariants.*:OptRestart.*)
 set(OPT_WORKDIR ${CMAKE_CURRENT_BINARY_DIR}/opt)
 file(MAKE_DIRECTORY ${OPT_WORKDIR})
 foreach(np 1 2)
@@ -141,15 +141,19 @@ set_tests_properties(pair_opt_np1 pair_opt_np2 restart_roundtrip_opt_np1 restart
   PROPERTIES ENVIRONMENT "${MPI_ENV};GS_LMP=${LMP_EXE};GS_REFERENCE_LMP=${LMP_EXE}")
 # the same at each width of the opt kernel (GRANULAR_STRIBECK_LANES, tests/lanes.sh; the
 # tests above run the width the kernel picks for this CPU); skipped where the CPU lacks it
+# (each width in a folder of its own: test_pair_opt's logs and restart files are named by
+# program and rank count only, and ctest -j runs the widths at the same time)
 foreach(w 1 2 4 8)
+  file(MAKE_DIRECTORY ${OPT_WORKDIR}/lanes${w})
   add_test(NAME pair_opt_np1_lanes${w}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lanes.sh ${w} $<TARGET_FILE:test_pair_opt>)
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lanes.sh ${w} $<TARGET_FILE:test_pair_opt>
+    WORKING_DIRECTORY ${OPT_WORKDIR}/lanes${w})
   add_test(NAME pair_opt_np2_lanes${w}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lanes.sh ${w} ${MPIEXEC_PROGRAM} -np 2
-            $<TARGET_FILE:test_pair_opt> --gtest_filter=OptPacking.*:OptVariants.*:OptRestart.*)
+            $<TARGET_FILE:test_pair_opt> --gtest_filter=*OptPacking.*:OptVariants.*:OptRestart.*
+    WORKING_DIRECTORY ${OPT_WORKDIR}/lanes${w})
   set(_lanes_tests pair_opt_np1_lanes${w} pair_opt_np2_lanes${w})
   foreach(np 1 2)
-    file(MAKE_DIRECTORY ${OPT_WORKDIR}/lanes${w})
     add_test(NAME restart_roundtrip_opt_np${np}_lanes${w}
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lanes.sh ${w}
               ${CMAKE_CURRENT_SOURCE_DIR}/restart_roundtrip.sh
