@@ -66,7 +66,8 @@ timed() {  # timed N VARIANT REPEAT: one run; appends N variant wall cpu% pair% 
   if [ -n "$w" ]; then
     GRANULAR_STRIBECK_LANES=$w lmprun -log "$log" -in "$deck" -var from restart \
       -var file "$state" -var nsteps "$st" "${args[@]}" > /dev/null
-    grep -q "opt: contacts $w at a time" "$log" || { echo "lanes: $log is not $w lanes" >&2; exit 1; }
+    grep -q "opt: contacts $w at a time" "$log" ||
+      { echo "lanes: $log is not $w lanes" >&2; exit 1; }
   else
     lmprun -log "$log" -in "$deck" -var from restart -var file "$state" -var nsteps "$st" \
       "${args[@]}" > /dev/null
