@@ -53,7 +53,10 @@ if [ ! -e /usr/sbin/policy-rc.d ]; then
   trap '$SUDO rm -f "$policy"' EXIT
 fi
 $SUDO apt-get update -q
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+# --force-unsafe-io: dpkg without an fsync per file unpacked (thousands for scipy,
+# matplotlib and Snakemake's dependencies); a crash during the install means installing again
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends \
+  -o Dpkg::Options::=--force-unsafe-io "${missing[@]}"
 if [ -d /run/systemd/system ]; then
   for d in $daemons; do
     if [[ " ${missing[*]} " == *" $d "* ]]; then $SUDO systemctl disable "$d" > /dev/null 2>&1 || true; fi
